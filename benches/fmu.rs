@@ -3,6 +3,8 @@
 //!
 //! Run: `cargo bench --bench fmu`; figures go to BENCHMARKS.md.
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use heli_fmu::control::digital::{digital_lqr, ControlDelay};
 use heli_fmu::control::discretize::Discretization;
@@ -28,7 +30,7 @@ fn instance(noise: bool) -> Fmi2Component {
     let name = CString::new("bench").unwrap();
     let guid = CString::new(helicopter().guid).unwrap();
     unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0);
+        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
         assert!(!c.is_null());
         if noise {
             for k in 1..=13 {
@@ -119,7 +121,7 @@ fn setup_costs(c: &mut Criterion) {
         b.iter(|| unsafe {
             let name = CString::new("bench").unwrap();
             let guid = CString::new(helicopter().guid).unwrap();
-            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0);
+            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
             for (variable, value) in [("controller_type", 2), ("weights", 2), ("control_delay", 1)] {
                 assert_eq!(fmi2SetInteger(c, &vr(variable), 1, &value), Status::Ok);
             }

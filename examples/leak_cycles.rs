@@ -4,6 +4,8 @@
 //! `valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect,possible
 //!  --error-exitcode=1 target/release/examples/leak_cycles 10000`.
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::{Causality, ValueType};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -27,7 +29,7 @@ fn main() {
         let (inputs, outputs) = (real(Causality::Input), real(Causality::Output));
         let noise = fmu.variables.by_name("noise_std[1]").map(|v| v.value_reference);
         unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0);
+            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
             assert!(!c.is_null());
             if let Some(noise) = noise {
                 assert_eq!(fmi2SetReal(c, &noise, 1, &0.01), Status::Ok);

@@ -9,6 +9,8 @@
 //! `valgrind --leak-check=full --errors-for-leak-kinds=definite,indirect
 //!  --error-exitcode=1 target/release/examples/leak_cycles_me 10000`.
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::{Causality, Description, ValueType};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -49,7 +51,8 @@ fn main() {
         let (inputs, outputs) = (real(Causality::Input), real(Causality::Output));
         let digital = (cycle / fmus.len()) % 2 == 1;
         unsafe {
-            let c = fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), null(), 0, 0);
+            let c =
+                fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
             assert!(!c.is_null());
             if let Some(noise) = vr("noise_std[1]") {
                 assert_eq!(fmi2SetReal(c, &noise, 1, &0.01), Status::Ok);

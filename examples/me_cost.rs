@@ -15,6 +15,8 @@
 //! me_cost MODE N` for two N, divided by their difference (BENCHMARKS.md). The
 //! `fmu` rounds run under a counting allocator and fail if they allocate.
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -68,7 +70,7 @@ fn fmu(rounds: u64) -> f64 {
     unsafe {
         let name = CString::new("me-cost").unwrap();
         let guid = CString::new(helicopter().guid).unwrap();
-        let c = fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), null(), 0, 0);
+        let c = fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
         assert!(!c.is_null());
         fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
         fmi2EnterInitializationMode(c);

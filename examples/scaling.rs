@@ -2,6 +2,8 @@
 //! step shrinks, and resident memory for 1, 100 and 10,000 live instances.
 //! `cargo run --release --example scaling`
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::control::discretize::Discretization;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
@@ -21,7 +23,7 @@ fn instance_with_u_ref(u_ref_value: f64) -> Fmi2Component {
     let name = CString::new("scaling").unwrap();
     let guid = CString::new(helicopter().guid).unwrap();
     unsafe {
-        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0);
+        let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
         assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
         assert_eq!(fmi2ExitInitializationMode(c), Status::Ok);

@@ -6,6 +6,8 @@
 //! without the C ABI, `step_cost baseline N` runs the plain fixed-size loop on
 //! the same data.
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::control::discretize::Discretization;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
@@ -24,7 +26,7 @@ fn main() {
         "fmu" => unsafe {
             let name = CString::new("cost").unwrap();
             let guid = CString::new(helicopter().guid).unwrap();
-            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0);
+            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
             fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
             fmi2EnterInitializationMode(c);
             fmi2ExitInitializationMode(c);
@@ -38,7 +40,7 @@ fn main() {
             let name = CString::new("cost").unwrap();
             let guid = CString::new(helicopter().guid).unwrap();
             let vr = |n: &str| helicopter().variables.by_name(n).unwrap().value_reference;
-            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0);
+            let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0);
             assert_eq!(fmi2SetInteger(c, &vr("controller_type"), 1, &2), Status::Ok);
             assert_eq!(fmi2SetInteger(c, &vr("weights"), 1, &2), Status::Ok);
             assert_eq!(fmi2SetInteger(c, &vr("control_delay"), 1, &1), Status::Ok);

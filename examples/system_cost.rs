@@ -7,6 +7,8 @@
 //!
 //! `cargo run --release --example system_cost -- 20000` prints ns per system step.
 
+#[path = "../tests/common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::{self, Description};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -33,7 +35,9 @@ fn main() {
     .map(|(name, description)| {
         let instance = CString::new(name).unwrap();
         let guid = CString::new(description.guid).unwrap();
-        let c = unsafe { fmi2Instantiate(instance.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(instance.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0)
+        };
         assert!(!c.is_null(), "{name}");
         Element { name, description, c }
     })

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="2.0" modelName="Helicopter" guid="{92f066a0-0d8f-a4ef-c28e-4e0b65e01d2f}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  fmiVersion="2.0" modelName="Helicopter" guid="{6a978d9f-631f-8be9-eac7-bb6d2560d714}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange
     modelIdentifier="Helicopter" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation
@@ -142,7 +142,7 @@
       <Real unit="rad" displayUnit="deg" start="0.1"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="weights" valueReference="13" description="LQR weights of the design (bryson: Q_ii = 1/x_max_i^2, R_jj = 1/delta_max_j^2): 1 custom, 2 bryson" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="weights" valueReference="13" description="LQR weights of the design (bryson: Q_ii = 1/x_max_i^2, R_jj = 1/delta_max_j^2; default custom: the paper&apos;s Q and R of Section 4): 1 custom, 2 bryson" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="WeightSet" start="1"/>
     </ScalarVariable>
     <!-- index 15 -->

@@ -19,6 +19,8 @@
 //!   `K[i,j]`, checked against scipy in `tests/python/`); under the state_error
 //!   law `∂δ/∂ref_k = K[:, state of ref k]`.
 
+#[path = "common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::{helicopter, Causality, Description, ValueType};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -43,7 +45,9 @@ impl Fmu {
     fn new(d: &'static Description, setup: impl FnOnce(&Fmu)) -> Fmu {
         let name = CString::new("dd").unwrap();
         let guid = CString::new(d.guid).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0)
+        };
         assert!(!c.is_null());
         let fmu = Fmu { d, c, time: 0.0 };
         setup(&fmu);

@@ -134,16 +134,57 @@ fn wrong_guid_and_type_are_refused_with_a_message() {
     for fmu in every_fmu() {
         let name = CString::new("me").unwrap();
         let guid = CString::new(fmu.guid).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), common::callbacks::quiet(), 0, 0)
+        };
         assert_eq!(!c.is_null(), fmu.info().model_exchange, "{}: Model Exchange instantiation", fmu.model_identifier());
         unsafe { fmi2FreeInstance(c) };
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), 7, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), 7, guid.as_ptr(), null(), common::callbacks::quiet(), 0, 0) };
         assert!(c.is_null(), "fmuType 7 accepted");
-        let c = unsafe { fmi2Instantiate(null(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(null(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), common::callbacks::quiet(), 0, 0)
+        };
         assert!(c.is_null(), "NULL instance name accepted");
-        // NULL callbacks and resource location are legal.
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0) };
+        // A NULL resource location is legal (fmusim passes one).
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), common::callbacks::quiet(), 0, 0)
+        };
         assert!(!c.is_null());
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+#[test]
+fn incomplete_callbacks_get_null_and_say_what_is_missing() {
+    let name = CString::new("callbacks").unwrap();
+    for fmu in every_fmu() {
+        let guid = CString::new(fmu.guid).unwrap();
+        let instantiate = |functions: *const CallbackFunctions| unsafe {
+            fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), functions, 0, 1)
+        };
+        assert!(instantiate(null()).is_null(), "{}: functions = NULL accepted", fmu.model_identifier());
+        let logger = Logger::new();
+        let complete = &*logger.callbacks;
+        let without_logger = CallbackFunctions { logger: None, ..*complete };
+        assert!(instantiate(&without_logger).is_null(), "{}: logger = NULL accepted", fmu.model_identifier());
+        assert_eq!(logger.len(), 0, "a message reached a logger that was not given");
+        let cases = [
+            ("allocateMemory", CallbackFunctions { allocate_memory: None, ..*complete }),
+            ("freeMemory", CallbackFunctions { free_memory: None, ..*complete }),
+            (
+                "allocateMemory and freeMemory",
+                CallbackFunctions { allocate_memory: None, free_memory: None, ..*complete },
+            ),
+        ];
+        for (missing, functions) in cases {
+            assert!(instantiate(&functions).is_null(), "{}: {missing} = NULL accepted", fmu.model_identifier());
+            let (status, _, message) = logger.last().expect("no message");
+            assert_eq!(status, Status::Error as c_int);
+            assert!(message.contains(&format!("lack {missing}:")) && message.contains("2.1.5"), "{message}");
+        }
+        // stepFinished may be NULL (it is in `complete`), and nothing else is needed.
+        let c = instantiate(complete);
+        assert!(!c.is_null(), "{}: complete callbacks refused", fmu.model_identifier());
         unsafe { fmi2FreeInstance(c) };
     }
 }

@@ -32,6 +32,8 @@
 //! complete on its time (fmi2LastSuccessfulTime) too. proptest shrinks any
 //! failing sequence.
 
+#[path = "common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::{Causality, Description, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -148,13 +150,13 @@ enum Verdict {
 /// Why building the model may fail for legal parameter values (`fmi2ExitInitializationMode`,
 /// or a read in initialization mode, which builds it): `sim::SimError`, `turbulence::TurbulenceError`.
 const BUILD_FAILURES: &[&str] =
-    &["invalid parameter", "controller design failed", "too large to resolve sample_period"];
+    &["invalid parameter", "controller design failed", "cannot be scheduled from startTime"];
 /// Why a legal step may fail: the open loop is unstable (`overflow`), or the step crosses
 /// more than `sim::MAX_NOISE_SAMPLES_PER_STEP` (turbulence: `MAX_SAMPLES_PER_STEP`) samples.
 const STEP_FAILURES: &[&str] = &["overflow", "noise samples", "controller samples"];
 /// Reading a calculated parameter of a continuous design that failed where it does not act
 /// (`sim::Simulation::continuous_gain`), or building the model in initialization mode.
-const READ_FAILURES: &[&str] = &["invalid parameter", "controller design failed", "too large to resolve sample_period"];
+const READ_FAILURES: &[&str] = &["invalid parameter", "controller design failed", "cannot be scheduled from startTime"];
 /// A parameter value inside its declared range that its documented constraint excludes.
 const CONSTRAINT_FAILURES: &[&str] = &["must be"];
 /// Parameters whose description demands `> 0` beyond the declared `min`/`max`.
@@ -367,21 +369,44 @@ fn observe(c: Fmi2Component, fmu: &str) -> (Phase, Option<f64>) {
 /// Runs `calls` on a fresh instance of every FMU.
 fn run_all(calls: &[Call]) {
     for model in models::ALL {
-        let statuses = run(model.description(), calls);
+        let statuses = run(model.description(), Schedules::AsStarted, calls);
         assert_eq!(statuses.len(), calls.len());
     }
 }
 
-/// Runs `calls` on a fresh instance of `fmu`, checking each answer against the
-/// model of the state table; returns the statuses.
-fn run(fmu: &'static Description, calls: &[Call]) -> Vec<Status> {
+/// Which schedules a fresh instance has before the calls.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Schedules {
+    /// The start values (the controller FMU samples, the turbulence FMU draws samples).
+    AsStarted,
+    /// Every schedule the FMU can have: the digital controller (`controller_type` = 2)
+    /// and measurement noise (`noise_std[1]` = 0.1), where the FMU has them.
+    All,
+}
+
+/// Sets the parameters of `schedules` on a fresh instance.
+fn configure(c: Fmi2Component, fmu: &Description, schedules: Schedules) {
+    if schedules == Schedules::AsStarted {
+        return;
+    }
+    if let Some(v) = fmu.variables.by_name("controller_type") {
+        assert_eq!(unsafe { fmi2SetInteger(c, &v.value_reference, 1, &2) }, Status::Ok);
+    }
+    if let Some(v) = fmu.variables.by_name("noise_std[1]") {
+        assert_eq!(unsafe { fmi2SetReal(c, &v.value_reference, 1, &0.1) }, Status::Ok);
+    }
+}
+
+/// Runs `calls` on a fresh instance of `fmu` with `schedules`, checking each
+/// answer against the model of the state table; returns the statuses.
+fn run(fmu: &'static Description, schedules: Schedules, calls: &[Call]) -> Vec<Status> {
     let id = fmu.model_identifier();
     let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
     let logger: LoggerCallback = unsafe { std::mem::transmute(record as extern "C" fn(_, _, _, _, _, _)) };
     let callbacks = CallbackFunctions {
         logger: Some(logger),
-        allocate_memory: None,
-        free_memory: None,
+        allocate_memory: Some(callbacks::allocate),
+        free_memory: Some(callbacks::release),
         step_finished: None,
         component_environment: &*log as *const Log as *mut c_void,
     };
@@ -389,6 +414,7 @@ fn run(fmu: &'static Description, calls: &[Call]) -> Vec<Status> {
     let guid = CString::new(fmu.guid).unwrap();
     let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), &callbacks, 0, 1) };
     assert!(!c.is_null());
+    configure(c, fmu, schedules);
     let mut model = Model::NEW;
     // The FMU state in `state` as the model knows it (None: `state` is NULL).
     let mut saved: Option<Model> = None;
@@ -516,8 +542,57 @@ fn sequence() -> impl Strategy<Value = Vec<Call>> {
     })
 }
 
+/// Start times from −DBL_MAX to DBL_MAX, the huge ones often.
+fn start_time() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        value(),
+        Just(1e6),
+        Just(6.9e10),
+        Just(1e15),
+        Just(1e17),
+        Just(1e300),
+        Just(f64::MAX),
+        Just(-f64::MAX),
+        Just(-1e300),
+    ]
+}
+
+/// Two `fmi2SetupExperiment` calls with different start times (the second
+/// counts), initialization, then random calls, which may set up again after
+/// an `fmi2Reset`.
+fn restarted_sequence() -> impl Strategy<Value = Vec<Call>> {
+    (
+        start_time(),
+        start_time(),
+        proptest::collection::vec(
+            prop_oneof![4 => call(), 1 => start_time().prop_map(|t| Call::SetupExperiment(t, None))],
+            1..25,
+        ),
+    )
+        .prop_map(|(first, second, rest)| {
+            let mut calls = vec![
+                Call::SetupExperiment(first, None),
+                Call::SetupExperiment(second, None),
+                Call::EnterInitialization,
+                Call::ExitInitialization,
+            ];
+            calls.extend(rest);
+            calls
+        })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 400, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn huge_and_changing_start_times_follow_the_state_table(calls in restarted_sequence()) {
+        for model in models::ALL {
+            for schedules in [Schedules::AsStarted, Schedules::All] {
+                let statuses = run(model.description(), schedules, &calls);
+                prop_assert_eq!(statuses.len(), calls.len());
+            }
+        }
+    }
 
     #[test]
     fn random_call_sequences_follow_the_state_table(calls in sequence()) {

@@ -5,6 +5,8 @@
 //! to a legal call with legal arguments, or when its time differs from the
 //! model's (a refused call must change nothing). proptest shrinks any failure.
 
+#[path = "common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::description::{helicopter, plant, Description};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
@@ -267,7 +269,8 @@ fn run(config: &Config, calls: &[Call]) {
     let vr = |name: &str| fmu.variables.by_name(name).unwrap_or_else(|| panic!("no {name}")).value_reference;
     let name = CString::new("fuzz-me").unwrap();
     let guid = CString::new(fmu.guid).unwrap();
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), null(), 0, 1) };
+    let c =
+        unsafe { fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), callbacks::quiet(), 0, 1) };
     assert!(!c.is_null());
     for &(n, v) in config.reals {
         assert_eq!(unsafe { fmi2SetReal(c, &vr(n), 1, &v) }, Status::Ok, "{n}");

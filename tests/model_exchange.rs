@@ -532,7 +532,9 @@ fn interfaces_do_not_mix() {
     for d in [heli_fmu::description::controller(), heli_fmu::description::turbulence()] {
         let name = CString::new("me").unwrap();
         let guid = CString::new(d.guid).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, guid.as_ptr(), null(), common::callbacks::quiet(), 0, 0)
+        };
         assert!(c.is_null(), "{} offers no Model Exchange", d.model_identifier());
     }
 }

@@ -15,6 +15,8 @@
 //!   the same steps replayed, bit for bit — in the same instance and in a fresh
 //!   one.
 
+#[path = "common/callbacks.rs"]
+mod callbacks;
 use heli_fmu::control::discretize::CACHE_SLOTS;
 use heli_fmu::description::{Causality, Description, Start, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
@@ -38,7 +40,9 @@ impl Fmu {
     fn new(d: &'static Description) -> Fmu {
         let name = CString::new("saved").unwrap();
         let guid = CString::new(d.guid).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), null(), callbacks::quiet(), 0, 0)
+        };
         assert!(!c.is_null());
         Fmu { d, c }
     }
@@ -443,4 +447,46 @@ fn a_rounded_step_size_shares_a_slot_but_is_a_different_discretisation() {
     let exact = Discretization::new(&plant.a, &g, h).unwrap();
     let other = Discretization::new(&plant.a, &g, rounded).unwrap();
     assert_ne!(exact.phi, other.phi);
+}
+
+/// The seed parameter of an FMU that draws random numbers.
+fn seed_parameter(d: &Description) -> Option<&'static str> {
+    ["noise_seed", "seed"].into_iter().find(|name| d.variables.by_name(name).is_some())
+}
+
+#[test]
+fn a_state_restored_into_an_instance_with_another_seed_continues_with_the_saved_seed() {
+    for d in every_fmu() {
+        let Some(seed) = seed_parameter(d) else { continue };
+        let instance = |value: i32| {
+            let fmu = Fmu::new(d);
+            configure(&fmu);
+            fmu.set_named(seed, Start::Integer(value));
+            fmu.initialize(0.0);
+            fmu
+        };
+        // A: seed 5, 30 steps, saved, 30 more.
+        let a = instance(5);
+        let before_save = continue_run(&a, 0, 30);
+        let saved = a.save();
+        let blob = a.serialize(saved);
+        let continued = continue_run(&a, 30, 60);
+        // B: seed 6 runs differently (or the test would prove nothing) ...
+        let b = instance(6);
+        let own = continue_run(&b, 0, 30);
+        assert_ne!(own, before_save, "{}: seeds 5 and 6 draw the same numbers", d.model_identifier());
+        // ... until A's state is restored: then it is A, seed and all.
+        let restored = b.deserialize(&blob);
+        b.restore(restored);
+        b.free(restored);
+        assert_eq!(b.read(b.variable(seed)), Start::Integer(5), "{}: the seed read back", d.model_identifier());
+        let again = b.save();
+        assert_eq!(b.serialize(again), blob, "{}: saved again, the state is not A's", d.model_identifier());
+        b.free(again);
+        assert_eq!(continue_run(&b, 30, 60), continued, "{}: continued after the restore", d.model_identifier());
+        // And in place: A itself rolled back continues the same way.
+        a.restore(saved);
+        a.free(saved);
+        assert_eq!(continue_run(&a, 30, 60), continued, "{}: A rolled back", d.model_identifier());
+    }
 }

@@ -30,7 +30,16 @@ fn build(t: &mut Table) {
     parts::tracking_choice(t, Choice::Integer);
     parts::sampling(t, 1, 1);
     parts::actuators(t);
-    parts::lqr_weights(t, Choice::Integer);
+    // Not the paper's weights: digitised with one sample of delay and limits
+    // on, they saturate every channel and the helicopter diverges (REPORT.md
+    // scenario 5a, docs/CONTROLLER.md).
+    parts::lqr_weights(
+        t,
+        Choice::Integer,
+        "bryson",
+        "a design that stays inside delta_max and settles; the paper's Q, R digitised with limits on saturate and \
+         diverge (docs/CONTROLLER.md)",
+    );
     parts::measurement_noise(t);
     for (k, state) in STATES.iter().enumerate() {
         t.input(state.name, Binding::MeasuredState(k)).with_unit(state.unit).with_description(format!(

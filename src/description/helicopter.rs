@@ -31,7 +31,7 @@ fn build(t: &mut Table) {
     parts::controller_type(t);
     parts::sampling(t, 0, 0);
     parts::actuators(t);
-    parts::lqr_weights(t, Choice::Enumeration);
+    parts::lqr_weights(t, Choice::Enumeration, "custom", "the paper's Q and R of Section 4");
     parts::measurement_noise(t);
     parts::references(t);
     for (k, input) in INPUTS.iter().enumerate() {

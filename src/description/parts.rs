@@ -86,16 +86,18 @@ pub fn controller_type(t: &mut Table) {
     );
 }
 
-/// `weights` and the `Q[i]`, `R[j]`, `x_max[i]` it picks from.
-pub fn lqr_weights(t: &mut Table, declared: Choice) {
+/// `weights` (starting at the item `start`) and the `Q[i]`, `R[j]`, `x_max[i]` it picks from.
+pub fn lqr_weights(t: &mut Table, declared: Choice, start: &str, why: &str) {
     choice(
         t,
         declared,
         "weights",
         &WEIGHT_SET,
-        1,
+        WEIGHT_SET.value_of(start),
         Binding::Weights,
-        "LQR weights of the design (bryson: Q_ii = 1/x_max_i^2, R_jj = 1/delta_max_j^2)",
+        &format!(
+            "LQR weights of the design (bryson: Q_ii = 1/x_max_i^2, R_jj = 1/delta_max_j^2; default {start}: {why})"
+        ),
     );
     for (k, (state, &q)) in STATES.iter().zip(PAPER_Q_DIAG.iter()).enumerate() {
         t.parameter(format!("Q[{}]", k + 1), ValueType::Real, Start::Real(q), Binding::Q(k))

@@ -182,19 +182,42 @@ pub unsafe extern "C" fn fmi2Instantiate(
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
     let result = catch_unwind(|| {
-        // SAFETY: NULL is checked; otherwise the importer passes its callbacks.
-        let (callback, environment) = match unsafe { functions.as_ref() } {
-            Some(f) if functions.is_aligned() => (f.logger, f.component_environment),
-            _ => (None, ptr::null_mut()),
+        // FMI 2.0 (section 2.1.5): the callbacks, and in them `logger`,
+        // `allocateMemory` and `freeMemory`, are required (only `stepFinished`
+        // may be NULL). Without a logger nothing could be reported, so that
+        // refusal is silent, as in the Reference FMUs.
+        if functions.is_null() || !functions.is_aligned() {
+            return ptr::null_mut();
+        }
+        // SAFETY: non-NULL and aligned; the importer passes its callbacks.
+        let functions = unsafe { &*functions };
+        let Some(callback) = functions.logger else {
+            return ptr::null_mut();
         };
         // SAFETY: a NULL name is refused below; otherwise NUL-terminated.
         let name = unsafe { text(instance_name, "instanceName") };
-        let logger =
-            Logger::new(callback, environment, name.as_deref().unwrap_or("fmi2Instantiate"), boolean(logging_on));
+        let logger = Logger::new(
+            Some(callback),
+            functions.component_environment,
+            name.as_deref().unwrap_or("fmi2Instantiate"),
+            boolean(logging_on),
+        );
         let refuse = |message: String| {
             logger.log(Status::Error, || format!("fmi2Instantiate: {message}"));
             ptr::null_mut()
         };
+        let missing: Vec<&str> =
+            [("allocateMemory", functions.allocate_memory.is_none()), ("freeMemory", functions.free_memory.is_none())]
+                .into_iter()
+                .filter_map(|(callback, absent)| absent.then_some(callback))
+                .collect();
+        if !missing.is_empty() {
+            return refuse(format!(
+                "the callback functions lack {}: FMI 2.0 (section 2.1.5) requires logger, allocateMemory and \
+                 freeMemory (only stepFinished may be NULL)",
+                missing.join(" and ")
+            ));
+        }
         match name {
             Err(e) => return refuse(e.message),
             Ok(n) if n.trim().is_empty() => {

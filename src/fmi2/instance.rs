@@ -323,6 +323,9 @@ impl<M: Model> Instance<M> {
             Interface::CoSimulation => Phase::StepComplete,
         };
         self.logger.log(Status::Ok, || format!("initialized: {}", M::summary(&self.parameters)));
+        for warning in M::warnings(&self.parameters) {
+            self.logger.log(Status::Warning, || format!("fmi2ExitInitializationMode: {warning}"));
+        }
         Ok(())
     }
 

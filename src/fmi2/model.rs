@@ -78,6 +78,12 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// One line for the log after initialization.
     fn summary(parameters: &Self::Parameters) -> String;
 
+    /// Settings that are legal but known to misbehave, one message each,
+    /// logged as warnings at initialization (default: none).
+    fn warnings(_parameters: &Self::Parameters) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Passes new inputs to the running model; on error nothing changes.
     fn set_inputs(&mut self, inputs: &Self::Inputs) -> ModelResult;
 

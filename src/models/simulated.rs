@@ -195,6 +195,18 @@ impl<T: Simulated> Model for SimulationModel<T> {
         )
     }
 
+    fn warnings(c: &Config) -> Vec<String> {
+        c.paper_weights_digitised_with_limits()
+            .then(|| {
+                "the paper's weights (weights = custom with the start values of Q and R) digitised with \
+                 actuator_limits on saturate every channel, and the helicopter diverges (REPORT.md scenario 5a, \
+                 docs/CONTROLLER.md): set weights = bryson for a digital design that stays inside delta_max"
+                    .to_string()
+            })
+            .into_iter()
+            .collect()
+    }
+
     fn set_inputs(&mut self, inputs: &Inputs) -> ModelResult {
         self.sim.set_inputs(*inputs).map_err(|e| e.to_string())
     }

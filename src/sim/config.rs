@@ -94,6 +94,22 @@ pub struct Config {
     pub plant_outside: bool,
 }
 
+impl Config {
+    /// The digital design that REPORT.md's scenario 5a shows diverging: the
+    /// paper's continuous-time weights (Section 4) sampled, with the actuator
+    /// limits on. Sampling costs the paper's design its margins (gain margins
+    /// of 2–4 dB, docs/CONTROLLER.md) and its gains command far beyond the
+    /// actuators' travel, so every channel saturates.
+    pub fn paper_weights_digitised_with_limits(&self) -> bool {
+        self.controller_enabled
+            && self.is_digital()
+            && self.actuator_limits
+            && self.weights == WeightSet::Custom
+            && self.q_diag == PAPER_Q_DIAG
+            && self.r_diag == PAPER_R_DIAG
+    }
+}
+
 impl Default for Config {
     /// The paper's forward-flight design: Table 3, Q and R of Section 4, no noise.
     fn default() -> Self {

@@ -23,6 +23,7 @@ pub mod config;
 mod digital;
 mod exchange;
 pub mod noise;
+pub mod schedule;
 pub mod snapshot;
 
 pub use config::{Config, ControllerType, InvalidParameter, WeightSet};
@@ -56,6 +57,8 @@ pub enum SimError {
     Design(String),
     /// The step was refused; the simulation is unchanged.
     InvalidStep(String),
+    /// A schedule cannot start at this start time ([`schedule`]).
+    StartTime(String),
 }
 
 impl std::fmt::Display for SimError {
@@ -64,6 +67,7 @@ impl std::fmt::Display for SimError {
             SimError::InvalidParameter(p) => write!(f, "invalid parameter: {p}"),
             SimError::Design(msg) => write!(f, "controller design failed: {msg}"),
             SimError::InvalidStep(msg) => write!(f, "step refused: {msg}"),
+            SimError::StartTime(msg) => write!(f, "{msg}"),
         }
     }
 }
@@ -116,6 +120,21 @@ pub struct Simulation {
     held: ExogenousVector,
 }
 
+/// The schedules `config` starts at `start_time` — the digital controller's
+/// samples, and the noise samples where the controller sees the noise — can
+/// be resolved there ([`schedule`]).
+fn check_schedules(config: &Config, start_time: f64) -> Result<(), String> {
+    if config.is_digital() {
+        let what = format!("the digital controller's sample_period = {} s", config.sample_period);
+        schedule::check_resolvable(start_time, config.sample_period, &what)?;
+    }
+    if config.controller_enabled && config.noise_std.iter().any(|&s| s != 0.0) {
+        let what = format!("the measurement noise's noise_period = {} s", config.noise_period);
+        schedule::check_resolvable(start_time, config.noise_period, &what)?;
+    }
+    Ok(())
+}
+
 impl Simulation {
     /// Designs the controller for `config` and starts at rest (`x = 0`) at `start_time`.
     pub fn new(config: Config, start_time: f64) -> Result<Self, SimError> {
@@ -123,6 +142,7 @@ impl Simulation {
         if !start_time.is_finite() {
             return Err(SimError::InvalidStep(format!("start time {start_time} is not finite")));
         }
+        check_schedules(&config, start_time).map_err(SimError::StartTime)?;
         let plant = Plant::new(config.flight, config.variant);
         let (q_diag, r_diag) = config.weight_diagonals();
         let q = StateWeight::from_diagonal(&SVector::from(q_diag));
@@ -586,6 +606,11 @@ impl Simulation {
     pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), SimError> {
         let d = &snapshot.dynamic;
         d.validate(&snapshot.config).map_err(|e| SimError::InvalidStep(e.to_string()))?;
+        // A state saved before initialization may hold any start time; one that
+        // runs must have schedules that can be stepped (a crafted blob could
+        // hold an origin whose next sample instant never moves on).
+        check_schedules(&snapshot.config, d.sample_origin).map_err(SimError::StartTime)?;
+        check_schedules(&snapshot.config, d.noise_origin).map_err(SimError::StartTime)?;
         let mut sim = if snapshot.config != self.config {
             Simulation::new(snapshot.config.clone(), d.sample_origin)?
         } else {

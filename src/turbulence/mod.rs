@@ -31,6 +31,7 @@ pub use dryden::{DrydenScales, TurbulenceParameters};
 pub use snapshot::{decode, encode, TurbulenceSnapshot};
 
 use crate::sim::noise::Pcg32;
+use crate::sim::schedule::check_resolvable;
 use filter::ShapingFilters;
 use snapshot::sample_start;
 
@@ -49,6 +50,8 @@ pub enum TurbulenceError {
     InvalidParameter { parameter: &'static str, message: String },
     /// The step (or start time) was refused; the generator is unchanged.
     InvalidStep(String),
+    /// The sample schedule cannot start at this start time (`sim::schedule`).
+    StartTime(String),
     /// A snapshot was refused; the generator is unchanged.
     InvalidState(String),
 }
@@ -60,6 +63,7 @@ impl std::fmt::Display for TurbulenceError {
                 write!(f, "invalid parameter {parameter}: {message}")
             }
             TurbulenceError::InvalidStep(message) => write!(f, "step refused: {message}"),
+            TurbulenceError::StartTime(message) => write!(f, "{message}"),
             TurbulenceError::InvalidState(message) => write!(f, "state refused: {message}"),
         }
     }
@@ -84,12 +88,8 @@ impl Turbulence {
         if !start_time.is_finite() {
             return Err(TurbulenceError::InvalidStep(format!("start time {start_time} is not finite")));
         }
-        if sample_start(start_time, parameters.sample_period, 1) <= start_time {
-            return Err(TurbulenceError::InvalidStep(format!(
-                "start time {start_time:e} s is too large to resolve sample_period = {} s in double precision",
-                parameters.sample_period
-            )));
-        }
+        let what = format!("the turbulence's sample_period = {} s", parameters.sample_period);
+        check_resolvable(start_time, parameters.sample_period, &what).map_err(TurbulenceError::StartTime)?;
         let scales = parameters.scales();
         let filters = ShapingFilters::new(scales.length, scales.sigma, parameters.airspeed, parameters.sample_period);
         let mut rng = Pcg32::new(parameters.seed as i64 as u64, TURBULENCE_SEQUENCE);
@@ -264,7 +264,7 @@ mod tests {
     #[test]
     fn start_time_must_resolve_the_sample_period() {
         let p = TurbulenceParameters::default();
-        assert!(matches!(Turbulence::new(p, 1e300), Err(TurbulenceError::InvalidStep(_))));
+        assert!(matches!(Turbulence::new(p, 1e300), Err(TurbulenceError::StartTime(_))));
         assert!(matches!(Turbulence::new(p, f64::NAN), Err(TurbulenceError::InvalidStep(_))));
     }
 }

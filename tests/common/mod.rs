@@ -2,6 +2,8 @@
 //! says, and `fmi2Instantiate` through it. (`mod common;` in each test file.)
 #![allow(dead_code)]
 
+pub mod callbacks;
+
 use heli_fmu::fmi2::exports::fmi2Instantiate;
 use heli_fmu::fmi2::types::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -51,8 +53,8 @@ impl Logger {
         let logger: LoggerCallback = unsafe { std::mem::transmute(record as extern "C" fn(_, _, _, _, _, _)) };
         let callbacks = Box::new(CallbackFunctions {
             logger: Some(logger),
-            allocate_memory: None,
-            free_memory: None,
+            allocate_memory: Some(callbacks::allocate),
+            free_memory: Some(callbacks::release),
             step_finished: None,
             component_environment: &*log as *const Log as *mut c_void,
         });

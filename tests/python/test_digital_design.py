@@ -393,13 +393,35 @@ MARGIN_CASES = ([c for c in CASES if c[3] == "bryson" and c[4] == 1]
                 + [("forward", "paper", 0.01, "bryson", 0)])
 
 
+CHANNELS = ["lat", "lon", "ped", "col"]
+
+
+def paired_with_channels(margins, loops):
+    """The FMU's margins beside the reference loops, after checking that both have every
+    control channel, in order (a bare zip would pass on an empty or short list)."""
+    loops = list(loops)
+    assert [m["channel"] for m in margins] == CHANNELS, [m.get("channel") for m in margins]
+    assert len(loops) == len(CHANNELS), f"{len(loops)} reference loops"
+    return list(zip(margins, loops, strict=True))
+
+
+def test_margin_pairing_refuses_missing_channels():
+    loops = [object()] * 4
+    margins = [{"channel": c} for c in CHANNELS]
+    assert len(paired_with_channels(margins, loops)) == 4
+    for bad_margins, bad_loops in [([], loops), (margins[:3], loops), (margins, loops[:3]),
+                                   (margins[::-1], loops), ([], [])]:
+        with pytest.raises(AssertionError):
+            paired_with_channels(bad_margins, bad_loops)
+
+
 @pytest.mark.parametrize("case", MARGIN_CASES, ids=str)
 def test_digital_margins_match_python_control(digital, data_dir, case):
     flight, variant, ts, weights, delay = case
     out = digital[case]
     ref = reference_design(data_dir, out, flight, variant, ts, delay)
-    assert [m["channel"] for m in out["margins"]] == ["lat", "lon", "ped", "col"]
-    for rust, loop in zip(out["margins"], digital_loops(ref["phi"], ref["gamma"], ref["K"])):
+    loops = paired_with_channels(out["margins"], digital_loops(ref["phi"], ref["gamma"], ref["K"]))
+    for rust, loop in loops:
         check_margins(rust, reference_margins(*loop, ts=ts), f"{case} {rust['channel']}")
 
 
@@ -410,7 +432,7 @@ def test_continuous_margins_match_python_control(continuous, data_dir, model):
     Q, R = weights_of(out)
     P = scipy.linalg.solve_continuous_are(A, B, Q, R)
     K = np.linalg.solve(R, B.T @ P)
-    for rust, loop in zip(out["margins"], continuous_loops(A, B, K)):
+    for rust, loop in paired_with_channels(out["margins"], continuous_loops(A, B, K)):
         check_margins(rust, reference_margins(*loop), f"{model} {rust['channel']}")
 
 

@@ -376,17 +376,36 @@ def test_fmu_type_must_be_one_the_fmu_offers(make_slave, model_description, unzi
     assert any(r[1] == fmi2Error for r in log_sink.since(mark)), "no error message for fmuType 7"
 
 
-def test_null_resource_location_and_missing_memory_callbacks(make_slave, model_description, vr):
-    """fmusim passes fmuResourceLocation = NULL and may pass no memory callbacks."""
-    from fmpy.fmi2 import fmi2CallbackFunctions
+def test_null_resource_location_is_accepted(make_slave, model_description, vr):
+    """fmusim passes fmuResourceLocation = NULL: the FMUs need no resources."""
     s = make_slave(instantiate=False)
-    bare = fmi2CallbackFunctions()  # logger only
-    bare.logger = s._test_callbacks.logger
-    s._bare_callbacks = bare
-    s.component = s.fmi2Instantiate(b"bare", 1, model_description.guid.encode(), None, byref(bare), 0, 0)
-    assert s.component, "fmi2Instantiate failed with NULL resource location / no memory callbacks"
+    s.component = s.fmi2Instantiate(b"no resources", 1, model_description.guid.encode(), None,
+                                    byref(s._test_callbacks), 0, 0)
+    assert s.component, "fmi2Instantiate failed with fmuResourceLocation = NULL"
     initialize(s)
     run_ok(s, vr)
+
+
+def test_incomplete_callbacks_return_null(make_slave, model_description, log_sink):
+    """FMI 2.0 section 2.1.5: logger, allocateMemory and freeMemory are required. Without them
+    fmi2Instantiate returns NULL; with a logger it says which callback is missing."""
+    from fmpy.fmi2 import fmi2CallbackFunctions
+    s = make_slave(instantiate=False)
+    guid = model_description.guid.encode()
+    assert not s.fmi2Instantiate(b"no callbacks", 1, guid, None, None, 0, 1), "functions = NULL accepted"
+    full = s._test_callbacks
+    for missing in ["logger", "allocateMemory", "freeMemory"]:
+        partial = fmi2CallbackFunctions()
+        for field in ["logger", "allocateMemory", "freeMemory"]:
+            if field != missing:
+                setattr(partial, field, getattr(full, field))
+        mark = log_sink.mark()
+        assert not s.fmi2Instantiate(b"partial", 1, guid, None, byref(partial), 0, 1), f"{missing} = NULL accepted"
+        messages = [r[3] for r in log_sink.since(mark) if r[1] == fmi2Error]
+        if missing == "logger":
+            assert messages == [], "a message reached a logger that was not given"
+        else:
+            assert any(missing in m and "2.1.5" in m for m in messages), (missing, messages)
 
 
 def test_many_instances_after_misuse_still_work(make_slave, vr):
