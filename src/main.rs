@@ -2,7 +2,10 @@
 //!
 //! - no arguments: the main job — package the FMUs, then run the paper's
 //!   scenarios through the packaged FMUs' C API into `target/paper/`;
-//! - `package`: write every FMU into `target/fmu/`;
+//! - `package [--platforms DIR]`: write every FMU into `target/fmu/`, with the
+//!   library of this build for the host platform, or with the three libraries
+//!   `DIR/linux64/libheli_fmu.so`, `DIR/win64/heli_fmu.dll` and
+//!   `DIR/darwin64/libheli_fmu.dylib` (what `scripts/release.sh` builds);
 //! - `analyze [--flight axial|forward] [--variant paper|physical] [--json]`:
 //!   eigenvalues, controllability, LQR gain.
 
@@ -12,13 +15,15 @@ mod main_job;
 
 use std::path::{Path, PathBuf};
 
-const USAGE: &str = "usage: heli-fmu [package | analyze [--flight axial|forward] [--variant paper|physical] [--json]]";
+use heli_fmu::package::Platform;
+
+const USAGE: &str = "usage: heli-fmu [package [--platforms DIR] | analyze [--flight axial|forward] [--variant paper|physical] [--json]]";
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         None => run_main_job(),
-        Some("package") => package().map(|fmus| fmus.iter().for_each(|fmu| println!("wrote {}", fmu.display()))),
+        Some("package") => package_command(&args[1..]),
         Some("analyze") => cli_analyze::run(&args[1..]),
         Some("-h" | "--help" | "help") => {
             println!("{USAGE}");
@@ -70,17 +75,58 @@ fn shared_library() -> Result<PathBuf, String> {
     })
 }
 
-/// Writes `target/fmu/<modelIdentifier>.fmu` for every FMU and the system
-/// `target/fmu/HelicopterSystem.ssp`, and returns their paths, `Helicopter.fmu` first.
-fn package() -> Result<Vec<PathBuf>, String> {
-    let library = shared_library()?;
+/// `package [--platforms DIR]`.
+fn package_command(args: &[String]) -> Result<(), String> {
+    let binaries = match args {
+        [] => host_binary()?,
+        [flag, dir] if flag == "--platforms" => platform_binaries(Path::new(dir))?,
+        _ => return Err(format!("unexpected arguments {args:?}\n{USAGE}")),
+    };
+    let fmus = package(&binaries)?;
+    fmus.iter().for_each(|fmu| println!("wrote {}", fmu.display()));
+    Ok(())
+}
+
+/// The library of this build, for the platform it was built for.
+fn host_binary() -> Result<Vec<(Platform, PathBuf)>, String> {
+    let platform = Platform::host().ok_or_else(|| {
+        format!(
+            "this build is for {}-{}, which has no FMI 2.0 platform folder (linux64, win64, darwin64)",
+            std::env::consts::OS,
+            std::env::consts::ARCH
+        )
+    })?;
+    Ok(vec![(platform, shared_library()?)])
+}
+
+/// The three libraries of a release, `DIR/<platform>/<cargo's file name>`; all must exist.
+fn platform_binaries(dir: &Path) -> Result<Vec<(Platform, PathBuf)>, String> {
+    let binaries: Vec<_> =
+        Platform::ALL.iter().map(|&p| (p, dir.join(p.folder()).join(p.cargo_library_name()))).collect();
+    let missing: Vec<String> =
+        binaries.iter().filter(|(_, path)| !path.is_file()).map(|(_, path)| path.display().to_string()).collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "--platforms {}: missing {} (scripts/release.sh builds them)",
+            dir.display(),
+            missing.join(", ")
+        ));
+    }
+    Ok(binaries)
+}
+
+/// Writes `target/fmu/<modelIdentifier>.fmu` for every FMU, with `binaries`
+/// (platform, library), and the system `target/fmu/HelicopterSystem.ssp`, and
+/// returns their paths, `Helicopter.fmu` first.
+fn package(binaries: &[(Platform, PathBuf)]) -> Result<Vec<PathBuf>, String> {
+    let binaries: Vec<(Platform, &Path)> = binaries.iter().map(|(p, path)| (*p, path.as_path())).collect();
     let folder = target_dir()?.join("fmu");
     let mut written = heli_fmu::models::ALL
         .iter()
         .map(|model| {
             let description = model.description();
             let fmu = folder.join(format!("{}.fmu", description.model_identifier()));
-            heli_fmu::package::write_fmu(description, &library, &fmu).map_err(|e| e.to_string())?;
+            heli_fmu::package::write_fmu_for(description, &binaries, &fmu).map_err(|e| e.to_string())?;
             Ok(fmu)
         })
         .collect::<Result<Vec<_>, String>>()?;
@@ -92,7 +138,7 @@ fn package() -> Result<Vec<PathBuf>, String> {
 
 fn run_main_job() -> Result<(), String> {
     println!("[1/2] packaging the FMUs");
-    let fmus = package()?;
+    let fmus = package(&host_binary()?)?;
     for fmu in &fmus {
         println!("      {}", fmu.display());
     }

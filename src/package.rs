@@ -1,5 +1,6 @@
-//! The `.fmu` archive: a zip of `modelDescription.xml`, the shared library under
-//! `binaries/linux64/`, and `documentation/index.html`.
+//! The `.fmu` archive: a zip of `modelDescription.xml`, one shared library per
+//! platform under `binaries/<platform>/` (linux64, win64, darwin64), and
+//! `documentation/index.html`.
 
 use std::fmt;
 use std::fs::{self, File};
@@ -18,10 +19,65 @@ mod documentation;
 
 pub use documentation::index_html as documentation_html;
 
-/// Where the shared library sits inside the archive of the FMU `model_identifier`
-/// (FMI 2.0, section 2.3).
+/// A platform of FMI 2.0, section 2.3: the folder under `binaries/` and the
+/// file suffix of its shared libraries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+    Darwin64,
+}
+
+impl Platform {
+    /// Every platform a release FMU carries, in archive order.
+    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
+
+    /// The folder name under `binaries/`.
+    pub fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::Darwin64 => "darwin64",
+        }
+    }
+
+    /// The platform this program was compiled for (None on any other).
+    pub fn host() -> Option<Platform> {
+        match (std::env::consts::OS, std::env::consts::ARCH) {
+            ("linux", "x86_64") => Some(Platform::Linux64),
+            ("windows", "x86_64") => Some(Platform::Win64),
+            ("macos", "x86_64" | "aarch64") => Some(Platform::Darwin64),
+            _ => None,
+        }
+    }
+
+    /// The file name cargo gives this crate's `cdylib` on this platform.
+    pub fn cargo_library_name(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "libheli_fmu.so",
+            Platform::Win64 => "heli_fmu.dll",
+            Platform::Darwin64 => "libheli_fmu.dylib",
+        }
+    }
+
+    fn suffix(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "so",
+            Platform::Win64 => "dll",
+            Platform::Darwin64 => "dylib",
+        }
+    }
+}
+
+/// Where the shared library of `platform` sits inside the archive of the FMU
+/// `model_identifier` (FMI 2.0, section 2.3).
+pub fn binary_entry_name_for(platform: Platform, model_identifier: &str) -> String {
+    format!("binaries/{}/{model_identifier}.{}", platform.folder(), platform.suffix())
+}
+
+/// The linux64 entry ([`binary_entry_name_for`] with [`Platform::Linux64`]).
 pub fn binary_entry_name(model_identifier: &str) -> String {
-    format!("binaries/linux64/{model_identifier}.so")
+    binary_entry_name_for(Platform::Linux64, model_identifier)
 }
 
 pub const MODEL_DESCRIPTION_ENTRY: &str = "modelDescription.xml";
@@ -61,11 +117,24 @@ impl std::error::Error for PackageError {
 /// The archive is written beside `out` and renamed into place, so a failure
 /// never leaves a truncated `.fmu` where an importer would find it.
 pub fn write_fmu(description: &Description, shared_library: &Path, out: &Path) -> Result<(), PackageError> {
+    write_fmu_for(description, &[(Platform::Linux64, shared_library)], out)
+}
+
+/// Writes the `.fmu` of `description` at `out` with one shared library per
+/// platform: `binaries` lists `(platform, built library)`, each stored as
+/// `binaries/<platform>/<modelIdentifier>.<suffix>`. Same atomic write as [`write_fmu`].
+pub fn write_fmu_for(description: &Description, binaries: &[(Platform, &Path)], out: &Path) -> Result<(), PackageError> {
     let io_error = |path: &Path| {
         let path = path.to_path_buf();
         move |source| PackageError::Io { path, source }
     };
-    let library = fs::read(shared_library).map_err(io_error(shared_library))?;
+    let libraries = binaries
+        .iter()
+        .map(|&(platform, path)| {
+            let entry = binary_entry_name_for(platform, description.model_identifier());
+            fs::read(path).map(|bytes| (entry, bytes)).map_err(io_error(path))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     if let Some(folder) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
         fs::create_dir_all(folder).map_err(io_error(folder))?;
     }
@@ -74,7 +143,7 @@ pub fn write_fmu(description: &Description, shared_library: &Path, out: &Path) -
     partial_name.push(".partial");
     let partial = out.with_file_name(partial_name);
     let result =
-        write_archive(description, &partial, &library).and_then(|()| fs::rename(&partial, out).map_err(io_error(out)));
+        write_archive(description, &partial, &libraries).and_then(|()| fs::rename(&partial, out).map_err(io_error(out)));
     if result.is_err() {
         // Best effort: the original error is the one worth reporting.
         let _ = fs::remove_file(&partial);
@@ -82,7 +151,7 @@ pub fn write_fmu(description: &Description, shared_library: &Path, out: &Path) -
     result
 }
 
-fn write_archive(description: &Description, path: &Path, library: &[u8]) -> Result<(), PackageError> {
+fn write_archive(description: &Description, path: &Path, libraries: &[(String, Vec<u8>)]) -> Result<(), PackageError> {
     let io_error = |source| PackageError::Io { path: path.to_path_buf(), source };
     let zip_error = |source| PackageError::Zip { path: path.to_path_buf(), source };
 
@@ -92,12 +161,9 @@ fn write_archive(description: &Description, path: &Path, library: &[u8]) -> Resu
         .last_modified_time(DateTime::default());
     let mut zip = ZipWriter::new(File::create(path).map_err(io_error)?);
     let documentation = documentation::index_html(description);
-    let binary = binary_entry_name(description.model_identifier());
-    let entries: [(&str, &[u8]); 3] = [
-        (MODEL_DESCRIPTION_ENTRY, description.xml.as_bytes()),
-        (&binary, library),
-        (DOCUMENTATION_ENTRY, documentation.as_bytes()),
-    ];
+    let mut entries: Vec<(&str, &[u8])> = vec![(MODEL_DESCRIPTION_ENTRY, description.xml.as_bytes())];
+    entries.extend(libraries.iter().map(|(entry, bytes)| (entry.as_str(), bytes.as_slice())));
+    entries.push((DOCUMENTATION_ENTRY, documentation.as_bytes()));
     for (name, contents) in entries {
         zip.start_file(name, options).map_err(zip_error)?;
         zip.write_all(contents).map_err(io_error)?;

@@ -148,7 +148,8 @@ fn ssd_has_the_schema_element_order_and_the_osp_step_size() {
     );
     assert_eq!(attribute(root_attributes, "xmlns:ssc"), Some("http://ssp-standard.org/SSP1/SystemStructureCommon"));
     assert_eq!(children(&tree, "ssd:SystemStructureDescription"), ["ssd:System", "ssd:Units", "ssd:DefaultExperiment"]);
-    assert_eq!(children(&tree, "ssd:System"), ["ssd:Elements", "ssd:Connections"]);
+    // TSystem: Elements, Connections, then Annotations (OMSimulator's master).
+    assert_eq!(children(&tree, "ssd:System"), ["ssd:Elements", "ssd:Connections", "ssd:Annotations"]);
     assert_eq!(children(&tree, "ssd:Elements"), ["ssd:Component", "ssd:Component"]);
     // TElement: Connectors before ParameterBindings.
     assert_eq!(children(&tree, "ssd:Component"), ["ssd:Connectors", "ssd:ParameterBindings"]);
@@ -214,6 +215,46 @@ fn ssd_has_the_schema_element_order_and_the_osp_step_size() {
     assert_eq!(attribute(&path[2].2, "type"), Some("com.opensimulationplatform"));
     assert_eq!(attribute(&path[4].2, "baseStepSize"), Some("0.01"));
     assert!(package.ssd.contains("xmlns:osp=\"http://opensimulationplatform.com/SSP/OSPAnnotations\""));
+}
+
+#[test]
+fn ssd_system_carries_omsimulators_fixed_step_master_at_the_same_step() {
+    // OMSimulator (System.cpp, SystemWC.cpp) reads ssd:System/ssd:Annotations/
+    // ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/oms:SimulationInformation/
+    // oms:FixedStepMaster; oms.xsd requires description, stepSize and relativeTolerance.
+    let package = render(&system(Path::new("/fmus"))).unwrap();
+    let tree = elements(&package.ssd);
+    let system = tree.iter().position(|(_, n, _)| n == "ssd:System").unwrap();
+    let annotations = tree[system + 1..]
+        .iter()
+        .position(|(d, n, _)| *d == 2 && n == "ssd:Annotations")
+        .map(|i| system + 1 + i)
+        .expect("ssd:System has no ssd:Annotations");
+    let path: Vec<_> = tree[annotations..annotations + 5].iter().map(|(d, n, a)| (*d, n.as_str(), a.clone())).collect();
+    assert_eq!(
+        path.iter().map(|(d, n, _)| (*d, *n)).collect::<Vec<_>>(),
+        [
+            (2, "ssd:Annotations"),
+            (3, "ssc:Annotation"),
+            (4, "oms:Annotations"),
+            (5, "oms:SimulationInformation"),
+            (6, "oms:FixedStepMaster")
+        ]
+    );
+    assert_eq!(attribute(&path[1].2, "type"), Some("org.openmodelica"));
+    assert_eq!(
+        path[4].2,
+        [
+            ("description".into(), "oms-ma".into()),
+            ("stepSize".into(), "0.01".into()),
+            ("relativeTolerance".into(), "1e-4".into())
+        ]
+    );
+    let (_, _, root_attributes) = &tree[0];
+    assert_eq!(
+        attribute(root_attributes, "xmlns:oms"),
+        Some("https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd")
+    );
 }
 
 #[test]

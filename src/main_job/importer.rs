@@ -1,5 +1,6 @@
 //! A minimal FMI 2.0 Co-Simulation importer: unzip a `.fmu`, read its
-//! `modelDescription.xml`, load `binaries/linux64/<modelIdentifier>.so` and drive
+//! `modelDescription.xml`, load the library of the platform it runs on
+//! (`binaries/linux64/<modelIdentifier>.so`, `binaries/win64/….dll`) and drive
 //! it through the C API exactly as an external tool (fmpy, fmusim) would.
 //!
 //! This is the only file of the main job with `unsafe`: every raw call into the
@@ -198,7 +199,8 @@ impl Fmu {
         let xml = std::fs::read_to_string(&md_path).map_err(|e| format!("{}: {e}", md_path.display()))?;
         let description = ModelDescription::parse(&xml)?;
 
-        let so = unpacked.join("binaries/linux64").join(format!("{}.so", description.model_identifier));
+        let platform = heli_fmu::package::Platform::host().ok_or("this importer runs on linux64, win64 or darwin64")?;
+        let so = unpacked.join(heli_fmu::package::binary_entry_name_for(platform, &description.model_identifier));
         // SAFETY: loading runs the library's initialisers; this is the FMU we
         // were asked to import, which is exactly what an importer trusts.
         let library = unsafe { Library::new(&so) }.map_err(|e| format!("cannot load {}: {e}", so.display()))?;

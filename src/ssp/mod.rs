@@ -18,6 +18,10 @@
 //! - The master's step size is the OSP annotation
 //!   `osp:Algorithm/osp:FixedStepAlgorithm@baseStepSize` in `DefaultExperiment`;
 //!   without it libcosim's `cosim_ssp_execution_create` crashes. It is always written.
+//! - OMSimulator ignores `DefaultExperiment`'s OSP annotation and reads its master
+//!   only from its own annotation in `ssd:System`:
+//!   `ssc:Annotation[@type="org.openmodelica"]/oms:Annotations/oms:SimulationInformation/oms:FixedStepMaster@stepSize`.
+//!   It is written with the same step, so both engines run the same system.
 //! - libcosim applies only component-level `ParameterBinding`s and ignores their
 //!   `prefix`: every parameter of a bound `.ssv` goes to every component that binds
 //!   it, by bare name ([`ParameterFiles`]).
@@ -54,6 +58,17 @@ pub const SSV_NAMESPACE: &str = "http://ssp-standard.org/SSP1/SystemStructurePar
 pub const OSP_NAMESPACE: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 /// `type` of the annotation libcosim reads in `DefaultExperiment`.
 pub const OSP_ANNOTATION_TYPE: &str = "com.opensimulationplatform";
+/// Namespace of OpenModelica's OMSimulator annotations (the `targetNamespace` of
+/// OMSimulator's `schema/oms.xsd`).
+pub const OMS_NAMESPACE: &str = "https://raw.githubusercontent.com/OpenModelica/OMSimulator/master/schema/oms.xsd";
+/// `type` of the annotation OMSimulator reads in `ssd:System`: it learns the
+/// system's master from `oms:SimulationInformation` there and from nothing else.
+pub const OMS_ANNOTATION_TYPE: &str = "org.openmodelica";
+/// OMSimulator's name of its fixed-step co-simulation master (`oms-ma`).
+pub const OMS_FIXED_STEP_MASTER: &str = "oms-ma";
+/// `relativeTolerance` of `oms:FixedStepMaster`, required by `oms.xsd`; the
+/// fixed-step master does not use it (the FMUs are stepped exactly).
+pub const OMS_RELATIVE_TOLERANCE: &str = "1e-4";
 /// `type` of a component that is an FMU.
 pub const FMU_COMPONENT_TYPE: &str = "application/x-fmu-sharedlibrary";
 

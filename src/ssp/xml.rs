@@ -19,11 +19,12 @@ pub(super) fn render_ssd(system: &System, bindings: &HashMap<&str, String>) -> i
         .with_attribute(("xmlns:ssd", SSD_NAMESPACE))
         .with_attribute(("xmlns:ssc", SSC_NAMESPACE))
         .with_attribute(("xmlns:osp", OSP_NAMESPACE))
+        .with_attribute(("xmlns:oms", OMS_NAMESPACE))
         .with_attribute(("version", "1.0"))
         .with_attribute(("name", system.name.as_str()))
         .with_attribute(("generationTool", GENERATION_TOOL))
         .write_inner_content(|w| {
-            write_system(w, system, bindings)?;
+            write_system(w, system, bindings, &system.experiment)?;
             if !units.is_empty() {
                 w.create_element("ssd:Units").write_inner_content(|w| {
                     for unit in &units {
@@ -37,7 +38,12 @@ pub(super) fn render_ssd(system: &System, bindings: &HashMap<&str, String>) -> i
     finish(w)
 }
 
-fn write_system(w: &mut XmlWriter, system: &System, bindings: &HashMap<&str, String>) -> io::Result<()> {
+fn write_system(
+    w: &mut XmlWriter,
+    system: &System,
+    bindings: &HashMap<&str, String>,
+    experiment: &Experiment,
+) -> io::Result<()> {
     let mut element = w.create_element("ssd:System").with_attribute(("name", system.name.as_str()));
     if let Some(description) = &system.description {
         element = element.with_attribute(("description", description.as_str()));
@@ -64,6 +70,30 @@ fn write_system(w: &mut XmlWriter, system: &System, bindings: &HashMap<&str, Str
                 Ok(())
             })?;
         }
+        // TSystem: Annotations come last, after Connections.
+        write_oms_annotation(w, experiment)
+    })?;
+    Ok(())
+}
+
+/// OMSimulator's master for this system: its fixed-step master at the step of
+/// `DefaultExperiment` (the same step libcosim takes from the OSP annotation).
+fn write_oms_annotation(w: &mut XmlWriter, experiment: &Experiment) -> io::Result<()> {
+    w.create_element("ssd:Annotations").write_inner_content(|w| {
+        w.create_element("ssc:Annotation").with_attribute(("type", OMS_ANNOTATION_TYPE)).write_inner_content(|w| {
+            w.create_element("oms:Annotations").write_inner_content(|w| {
+                w.create_element("oms:SimulationInformation").write_inner_content(|w| {
+                    w.create_element("oms:FixedStepMaster")
+                        .with_attribute(("description", OMS_FIXED_STEP_MASTER))
+                        .with_attribute(("stepSize", real(experiment.step).as_str()))
+                        .with_attribute(("relativeTolerance", OMS_RELATIVE_TOLERANCE))
+                        .write_empty()?;
+                    Ok(())
+                })?;
+                Ok(())
+            })?;
+            Ok(())
+        })?;
         Ok(())
     })?;
     Ok(())
