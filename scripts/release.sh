@@ -13,8 +13,8 @@
 # What is missing is installed: rustup targets; Zig and cargo-zigbuild from PyPI
 # (scripts/release-requirements.txt) into target/release-tools/venv; as root on
 # Debian/Ubuntu the apt package. Otherwise the script names what to install and exits 1.
-# Only the cdylib is built per target (`cargo rustc --crate-type cdylib`), with
-# the release profile (fat LTO, stripped).
+# The release profile (fat LTO, stripped) for every target; linux64 builds only
+# the cdylib (`cargo rustc --crate-type cdylib`).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -67,11 +67,15 @@ echo "tools: $(cargo-zigbuild --version), zig $(python3 -m ziglang version), $(x
 
 # ------------------------------------------------------------------ builds
 timed "linux64 (glibc 2.17, Zig)" \
-    cargo zigbuild rustc --release --target "$LINUX_TARGET.2.17" --lib --crate-type cdylib
+    cargo-zigbuild rustc --release --target "$LINUX_TARGET.2.17" --lib --crate-type cdylib
+# win64: cdylib and rlib, as on the host, so that the win64 harness of the tests
+# (`cargo build --target x86_64-pc-windows-gnu --bin heli-fmu`) reuses this build.
 timed "win64 (mingw-w64 gcc)" \
-    cargo rustc --release --target "$WIN_TARGET" --lib --crate-type cdylib
+    cargo build --release --target "$WIN_TARGET" --lib
+# universal2 exists only for cargo-zigbuild's own build command: it builds both
+# targets and joins them into one fat Mach-O.
 timed "darwin64 (universal2, Zig)" \
-    cargo zigbuild rustc --release --target universal2-apple-darwin --lib --crate-type cdylib
+    cargo-zigbuild zigbuild --release --target universal2-apple-darwin --lib
 
 mkdir -p "$OUT/linux64" "$OUT/win64" "$OUT/darwin64"
 cp "$TARGET_DIR/$LINUX_TARGET/release/libheli_fmu.so" "$OUT/linux64/"

@@ -11,6 +11,8 @@
 #                                            release like the packaged FMU
 #   6. scripts/leak_check.sh                 10,000 C-ABI cycles under valgrind, zero leaks
 #   7. pytest tests/python                   fmpy, fmutool, libcosimpy, scipy references
+#   3b. scripts/release.sh                every platform in target/fmu (issue 16), then the
+#                                            win64 harness and Wine for the cross-platform tests
 #   8. scripts/fresh_clone_check.sh          the repository stands alone: a clone of HEAD
 #                                            outside the checkout, with its own empty target/,
 #                                            runs the README's first command and produces
@@ -145,6 +147,31 @@ section_done ok
 section "main job (target/paper)"
 # Writes $TARGET_DIR/paper/crosscheck/, read by tests/python/test_crosscheck.py.
 cargo run --release
+section_done ok
+
+# ------------------------------------------------- issue 16: every platform
+# The release FMUs (scripts/release.sh: linux64 for glibc >= 2.17 and darwin64 by
+# Zig, win64 by mingw-w64 gcc) replace the host-only ones in target/fmu, so that
+# every test below checks what a release ships. Then the win64 harness
+# (`heli-fmu.exe`, for tests/python/test_cross_platform.py) and Wine. Installs, as
+# root on Debian, gcc-mingw-w64-x86-64 and wine64; Zig and cargo-zigbuild come
+# from PyPI, the targets from rustup (inside scripts/release.sh).
+section "platforms: release FMUs"
+scripts/release.sh
+export HELI_PLATFORMS="linux64 win64 darwin64"   # read by the platform tests
+section_done ok
+
+section "platforms: win64 harness, Wine"
+if ! command -v wine64 >/dev/null 2>&1 && [ ! -x /usr/lib/wine/wine64 ]; then
+    if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null 2>&1; then
+        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends wine64 </dev/null
+    else
+        echo "scripts/test.sh: Wine is missing: install it with \`sudo apt-get install -y wine64\`" >&2
+        exit 1
+    fi
+fi
+cargo build --release --target x86_64-pc-windows-gnu --bin heli-fmu
+scripts/wine.sh cmd /c echo "Wine prefix ready: $(/usr/lib/wine/wine64 --version 2>/dev/null || wine64 --version)"
 section_done ok
 
 section "python venv ($VENV)"

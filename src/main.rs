@@ -7,10 +7,14 @@
 //!   `DIR/linux64/libheli_fmu.so`, `DIR/win64/heli_fmu.dll` and
 //!   `DIR/darwin64/libheli_fmu.dylib` (what `scripts/release.sh` builds);
 //! - `analyze [--flight axial|forward] [--variant paper|physical] [--json]`:
-//!   eigenvalues, controllability, LQR gain.
+//!   eigenvalues, controllability, LQR gain;
+//! - `run-fmus`, `state-save`, `state-resume`, `bench-dostep`: the
+//!   cross-platform checks ([`cli_platform`]).
 
 #[path = "cli_analyze.rs"]
 mod cli_analyze;
+#[path = "cli_platform.rs"]
+mod cli_platform;
 mod main_job;
 
 use std::path::{Path, PathBuf};
@@ -29,7 +33,8 @@ fn main() {
             println!("{USAGE}");
             Ok(())
         }
-        Some(other) => Err(format!("unknown command \"{other}\"\n{USAGE}")),
+        Some(other) => cli_platform::run(other, &args[1..])
+            .unwrap_or_else(|| Err(format!("unknown command \"{other}\"\n{USAGE} | {}", cli_platform::USAGE))),
     };
     if let Err(message) = result {
         eprintln!("error: {message}");

@@ -69,6 +69,12 @@ type GetRealFn = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, 
 type SetRealFn = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const f64) -> Fmi2Status;
 type GetIntFn = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut c_int) -> Fmi2Status;
 type SetIntFn = unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const c_int) -> Fmi2Status;
+type Fmi2FmuState = *mut c_void;
+type StateFn = unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status;
+type SetStateFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState) -> Fmi2Status;
+type StateSizeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status;
+type SerializeFn = unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut u8, usize) -> Fmi2Status;
+type DeserializeFn = unsafe extern "C" fn(Fmi2Component, *const u8, usize, *mut Fmi2FmuState) -> Fmi2Status;
 
 extern "C" {
     // From the C library that every Rust program on Linux links anyway.
@@ -170,6 +176,12 @@ struct Api {
     set_integer: SetIntFn,
     get_boolean: GetIntFn,
     set_boolean: SetIntFn,
+    get_fmu_state: StateFn,
+    set_fmu_state: SetStateFn,
+    free_fmu_state: StateFn,
+    serialized_size: StateSizeFn,
+    serialize: SerializeFn,
+    deserialize: DeserializeFn,
 }
 
 /// An unpacked, loaded FMU. Instances borrow it, so the library stays loaded
@@ -250,6 +262,12 @@ impl Api {
             set_integer: sym(lib, "fmi2SetInteger")?,
             get_boolean: sym(lib, "fmi2GetBoolean")?,
             set_boolean: sym(lib, "fmi2SetBoolean")?,
+            get_fmu_state: sym(lib, "fmi2GetFMUstate")?,
+            set_fmu_state: sym(lib, "fmi2SetFMUstate")?,
+            free_fmu_state: sym(lib, "fmi2FreeFMUstate")?,
+            serialized_size: sym(lib, "fmi2SerializedFMUstateSize")?,
+            serialize: sym(lib, "fmi2SerializeFMUstate")?,
+            deserialize: sym(lib, "fmi2DeSerializeFMUstate")?,
         })
     }
 }
@@ -498,6 +516,47 @@ impl<'f> Instance<'f> {
             VarType::Boolean => self.get_boolean(name).map(Scalar::Boolean),
             VarType::String => Err(format!("{name} is a String")),
         }
+    }
+}
+
+impl Instance<'_> {
+    /// The instance's whole state as the FMU serialises it (`fmi2GetFMUstate`,
+    /// `fmi2SerializedFMUstateSize`, `fmi2SerializeFMUstate`, `fmi2FreeFMUstate`).
+    pub fn serialize_state(&self) -> Result<Vec<u8>, String> {
+        let api = &self.fmu.api;
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        // SAFETY: component is live; state is an out-pointer the FMU fills.
+        self.check("fmi2GetFMUstate", unsafe { (api.get_fmu_state)(self.component, &mut state) })?;
+        let mut size = 0usize;
+        // SAFETY: state came from fmi2GetFMUstate of this component.
+        let mut result = self
+            .check("fmi2SerializedFMUstateSize", unsafe { (api.serialized_size)(self.component, state, &mut size) })
+            .map(|()| vec![0u8; size]);
+        if let Ok(bytes) = &mut result {
+            // SAFETY: bytes holds `size` bytes, the size the FMU asked for.
+            let status = unsafe { (api.serialize)(self.component, state, bytes.as_mut_ptr(), size) };
+            if let Err(e) = self.check("fmi2SerializeFMUstate", status) {
+                result = Err(e);
+            }
+        }
+        // SAFETY: frees the state taken above, once.
+        self.check("fmi2FreeFMUstate", unsafe { (api.free_fmu_state)(self.component, &mut state) })?;
+        result
+    }
+
+    /// Restores a serialised state into this instance (`fmi2DeSerializeFMUstate`,
+    /// `fmi2SetFMUstate`); the FMU's refusal comes back with its message.
+    pub fn restore_state(&self, bytes: &[u8]) -> Result<(), String> {
+        let api = &self.fmu.api;
+        let mut state: Fmi2FmuState = std::ptr::null_mut();
+        // SAFETY: bytes is valid for bytes.len(); state is an out-pointer.
+        let status = unsafe { (api.deserialize)(self.component, bytes.as_ptr(), bytes.len(), &mut state) };
+        self.check("fmi2DeSerializeFMUstate", status)?;
+        // SAFETY: state came from fmi2DeSerializeFMUstate of this component.
+        let set = self.check("fmi2SetFMUstate", unsafe { (api.set_fmu_state)(self.component, state) });
+        // SAFETY: frees that state, once.
+        self.check("fmi2FreeFMUstate", unsafe { (api.free_fmu_state)(self.component, &mut state) })?;
+        set
     }
 }
 

@@ -17,6 +17,7 @@ pub mod report;
 pub mod scenarios;
 pub mod semantics;
 pub mod ssp_reader;
+pub mod state_transfer;
 pub mod system_run;
 
 use std::path::{Path, PathBuf};

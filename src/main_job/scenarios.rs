@@ -475,7 +475,7 @@ pub fn digital_readout(instance: &Instance) -> Result<Option<DigitalReadout>, St
     }))
 }
 
-fn set_param(instance: &Instance, name: &str, value: Param) -> Result<(), String> {
+pub(crate) fn set_param(instance: &Instance, name: &str, value: Param) -> Result<(), String> {
     match value {
         Param::Real(v) => instance.set_real(name, v),
         Param::Integer(v) => instance.set_integer(name, v),

@@ -1,0 +1,211 @@
+"""The binaries of every packaged FMU, on every platform, read as an importer's
+loader would: no tool of the build is asked, the files are parsed here.
+
+- linux64 (ELF): the manylinux2014 policy, as auditwheel applies it — no symbol
+  version newer than GLIBC_2.17 (GCC_4.8.0 for libgcc_s), NEEDED only libc, libm,
+  libdl, libpthread, librt, libgcc_s and the dynamic loader; exports exactly the
+  44 fmi2 functions; stripped (no .symtab, no debug sections).
+- win64 (PE): an AMD64 DLL that exports the 44 fmi2 functions undecorated and
+  nothing else, and imports only DLLs every Windows 10+ has (no MinGW runtime DLL).
+- darwin64 (Mach-O): a universal binary with x86_64 and arm64 slices, each a
+  dylib exporting exactly the 44 (as `_fmi2…`) and linked only against
+  /usr/lib/libSystem and /usr/lib/libiconv. Built and checked here, not run.
+
+Which platforms every FMU must carry: ``HELI_PLATFORMS`` (space separated),
+default all three, what ``scripts/release.sh`` packages (scripts/test.sh runs
+it before pytest). The FMUs are those of ``target/fmu/`` and those inside
+``HelicopterSystem.ssp``.
+"""
+
+from __future__ import annotations
+
+import functools
+import io
+import os
+import re
+import struct
+import zipfile
+
+import pytest
+
+from conftest import EVERY_FMU, REPO
+from test_fmu_validate import FMI2_FUNCTIONS
+
+FMU_DIR = REPO / "target" / "fmu"
+SSP = FMU_DIR / "HelicopterSystem.ssp"
+PLATFORMS = os.environ.get("HELI_PLATFORMS", "linux64 win64 darwin64").split()
+SUFFIX = {"linux64": "so", "win64": "dll", "darwin64": "dylib"}
+RELEASE_HINT = "scripts/release.sh packages every platform (HELI_PLATFORMS names the ones expected)"
+
+# manylinux2014 (PEP 599): the libraries an importer's system is assumed to have,
+# and the newest symbol version of each versioned library.
+MANYLINUX2014_LIBS = {"libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "librt.so.1",
+                      "libgcc_s.so.1", "ld-linux-x86-64.so.2"}
+MANYLINUX2014_MAX = {"GLIBC": (2, 17), "GCC": (4, 8, 0)}
+
+# DLLs of Windows itself (System32) that the Rust standard library and mingw-w64's
+# static runtime import. msvcrt.dll ships with every Windows; bcryptprimitives.dll
+# (ProcessPrng) with Windows 10 and later; api-ms-win-core-synch-l1-2-0.dll
+# (WaitOnAddress) is an API set of Windows 8 and later.
+WINDOWS_SYSTEM_DLLS = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "bcrypt.dll", "bcryptprimitives.dll",
+                       "advapi32.dll", "ws2_32.dll", "userenv.dll", "api-ms-win-core-synch-l1-2-0.dll"}
+
+DARWIN_DYLIBS = {"/usr/lib/libSystem.B.dylib", "/usr/lib/libiconv.2.dylib"}
+CPU_X86_64, CPU_ARM64 = 0x01000007, 0x0100000C
+
+
+@functools.cache
+def _fmus() -> list[tuple[str, bytes]]:
+    """(label, archive bytes) of every FMU file and of every FMU inside the SSP."""
+    found = []
+    for name in EVERY_FMU:
+        path = FMU_DIR / f"{name}.fmu"
+        if not path.is_file():
+            pytest.fail(f"{path} does not exist: {RELEASE_HINT}", pytrace=False)
+        found.append((f"{name}.fmu", path.read_bytes()))
+    if not SSP.is_file():
+        pytest.fail(f"{SSP} does not exist: {RELEASE_HINT}", pytrace=False)
+    with zipfile.ZipFile(SSP) as ssp:
+        for entry in ssp.namelist():
+            if entry.endswith(".fmu"):
+                found.append((f"HelicopterSystem.ssp!{entry}", ssp.read(entry)))
+    return found
+
+
+
+def _binaries(platform: str) -> list[tuple[str, bytes]]:
+    out = []
+    for label, data in _fmus():
+        with zipfile.ZipFile(io.BytesIO(data)) as fmu:
+            model_identifier = re.search(rb'modelIdentifier="([^"]+)"', fmu.read("modelDescription.xml")).group(1)
+            entry = f"binaries/{platform}/{model_identifier.decode()}.{SUFFIX[platform]}"
+            assert entry in fmu.namelist(), f"{label} has no {entry} ({RELEASE_HINT})"
+            out.append((f"{label}!{entry}", fmu.read(entry)))
+    return out
+
+
+def test_every_fmu_carries_exactly_the_expected_platforms():
+    # 4 FMU files + the 3 FMUs of the system
+    assert len(_fmus()) == len(EVERY_FMU) + 3
+    for label, data in _fmus():
+        with zipfile.ZipFile(io.BytesIO(data)) as fmu:
+            folders = sorted({n.split("/")[1] for n in fmu.namelist() if n.startswith("binaries/")})
+        assert folders == sorted(PLATFORMS), f"{label}: binaries/ holds {folders}, expected {sorted(PLATFORMS)}"
+
+
+# --------------------------------------------------------------------- linux64
+
+
+def _version_tuple(text: str) -> tuple[int, ...]:
+    return tuple(int(p) for p in text.split("."))
+
+
+@pytest.mark.skipif("linux64" not in PLATFORMS, reason="HELI_PLATFORMS excludes linux64")
+def test_linux64_is_manylinux2014():
+    from elftools.elf.dynamic import DynamicSection
+    from elftools.elf.elffile import ELFFile
+    from elftools.elf.gnuversions import GNUVerNeedSection
+
+    for label, data in _binaries("linux64"):
+        elf = ELFFile(io.BytesIO(data))
+        assert elf.elfclass == 64 and elf["e_machine"] == "EM_X86_64", label
+        dynamic = next(s for s in elf.iter_sections() if isinstance(s, DynamicSection))
+        needed = {t.needed for t in dynamic.iter_tags() if t.entry.d_tag == "DT_NEEDED"}
+        assert needed, f"{label}: no DT_NEEDED at all (not a dynamically linked library?)"
+        assert needed <= MANYLINUX2014_LIBS, f"{label} needs {sorted(needed - MANYLINUX2014_LIBS)}"
+
+        versions = []
+        for section in elf.iter_sections():
+            if isinstance(section, GNUVerNeedSection):
+                for verneed, auxiliaries in section.iter_versions():
+                    versions += [(verneed.name, aux.name) for aux in auxiliaries]
+        assert any(v.startswith("GLIBC_") for _, v in versions), f"{label}: no GLIBC version needs read"
+        too_new = []
+        for library, version in versions:
+            family, _, number = version.partition("_")
+            if family not in MANYLINUX2014_MAX or not re.fullmatch(r"[0-9.]+", number):
+                too_new.append(f"{library}:{version} (not allowed by manylinux2014)")
+            elif _version_tuple(number) > MANYLINUX2014_MAX[family]:
+                too_new.append(f"{library}:{version}")
+        assert not too_new, f"{label} needs symbol versions newer than manylinux2014: {too_new}"
+
+        dynsym = elf.get_section_by_name(".dynsym")
+        exported = {s.name for s in dynsym.iter_symbols()
+                    if s["st_shndx"] != "SHN_UNDEF" and s["st_info"]["bind"] in ("STB_GLOBAL", "STB_WEAK")
+                    and s["st_info"]["type"] == "STT_FUNC"}
+        assert exported == set(FMI2_FUNCTIONS), (
+            f"{label}: exports {sorted(exported - set(FMI2_FUNCTIONS))} beyond, "
+            f"lacks {sorted(set(FMI2_FUNCTIONS) - exported)}")
+        names = [s.name for s in elf.iter_sections()]
+        assert ".symtab" not in names and not any(n.startswith(".debug") for n in names), \
+            f"{label} is not stripped: {[n for n in names if n == '.symtab' or n.startswith('.debug')]}"
+
+
+# ----------------------------------------------------------------------- win64
+
+
+@pytest.mark.skipif("win64" not in PLATFORMS, reason="HELI_PLATFORMS excludes win64")
+def test_win64_dll_exports_only_fmi2_and_imports_only_system_dlls():
+    import pefile
+
+    for label, data in _binaries("win64"):
+        pe = pefile.PE(data=data)
+        assert pe.FILE_HEADER.Machine == pefile.MACHINE_TYPE["IMAGE_FILE_MACHINE_AMD64"], label
+        assert pe.FILE_HEADER.Characteristics & pefile.IMAGE_CHARACTERISTICS["IMAGE_FILE_DLL"], f"{label}: not a DLL"
+        exports = [e.name.decode() for e in pe.DIRECTORY_ENTRY_EXPORT.symbols if e.name]
+        assert len(exports) == len(pe.DIRECTORY_ENTRY_EXPORT.symbols), f"{label}: exports by ordinal only"
+        # Undecorated: the plain C names (no leading underscore, no @N suffix), and nothing else.
+        assert sorted(exports) == sorted(FMI2_FUNCTIONS), (
+            f"{label}: exports {sorted(set(exports) - set(FMI2_FUNCTIONS))[:20]} beyond, "
+            f"lacks {sorted(set(FMI2_FUNCTIONS) - set(exports))}")
+        imports = {entry.dll.decode().lower() for entry in pe.DIRECTORY_ENTRY_IMPORT}
+        delayed = {entry.dll.decode().lower() for entry in getattr(pe, "DIRECTORY_ENTRY_DELAY_IMPORT", [])}
+        assert "kernel32.dll" in imports, f"{label}: imports {sorted(imports)}"
+        foreign = sorted((imports | delayed) - WINDOWS_SYSTEM_DLLS)
+        assert not foreign, f"{label} imports DLLs that are not part of Windows: {foreign}"
+
+
+# -------------------------------------------------------------------- darwin64
+
+
+def _macho_slice(label: str, data: bytes) -> tuple[set[str], set[str]]:
+    """(linked dylibs, exported symbols) of one 64-bit little-endian Mach-O dylib."""
+    magic, _cpu, _sub, filetype, ncmds, _size, _flags, _reserved = struct.unpack_from("<IiiIIIII", data, 0)
+    assert magic == 0xFEEDFACF, f"{label}: not a 64-bit Mach-O (magic {magic:#x})"
+    assert filetype == 6, f"{label}: file type {filetype}, not MH_DYLIB (6)"
+    offset, dylibs, exported = 32, set(), set()
+    LC_SYMTAB, LC_LOAD_DYLIB, LC_LOAD_WEAK_DYLIB, LC_REEXPORT_DYLIB, LC_LAZY_LOAD_DYLIB, LC_LOAD_UPWARD_DYLIB = (
+        0x2, 0xC, 0x80000018, 0x8000001F, 0x20, 0x80000023)
+    for _ in range(ncmds):
+        cmd, cmdsize = struct.unpack_from("<II", data, offset)
+        if cmd in (LC_LOAD_DYLIB, LC_LOAD_WEAK_DYLIB, LC_REEXPORT_DYLIB, LC_LAZY_LOAD_DYLIB, LC_LOAD_UPWARD_DYLIB):
+            (name_offset,) = struct.unpack_from("<I", data, offset + 8)
+            name = data[offset + name_offset:offset + cmdsize].split(b"\0")[0].decode()
+            dylibs.add(name)
+        elif cmd == LC_SYMTAB:
+            symoff, nsyms, stroff, _strsize = struct.unpack_from("<IIII", data, offset + 8)
+            for i in range(nsyms):
+                strx, ntype, _sect, _desc, _value = struct.unpack_from("<IBBHQ", data, symoff + 16 * i)
+                # N_EXT set, defined in a section (N_SECT), not a debugging entry (N_STAB)
+                if ntype & 0x01 and ntype & 0x0E == 0x0E and not ntype & 0xE0:
+                    exported.add(data[stroff + strx:].split(b"\0")[0].decode())
+        offset += cmdsize
+    return dylibs, exported
+
+
+@pytest.mark.skipif("darwin64" not in PLATFORMS, reason="HELI_PLATFORMS excludes darwin64")
+def test_darwin64_is_universal_and_links_only_libsystem():
+    want = {"_" + f for f in FMI2_FUNCTIONS}
+    for label, data in _binaries("darwin64"):
+        magic, count = struct.unpack_from(">II", data, 0)
+        assert magic == 0xCAFEBABE, f"{label}: not a universal (fat) Mach-O (magic {magic:#x})"
+        arches = [struct.unpack_from(">iiIII", data, 8 + 20 * i) for i in range(count)]
+        assert sorted(a[0] for a in arches) == sorted([CPU_X86_64, CPU_ARM64]), \
+            f"{label}: CPU types {[hex(a[0]) for a in arches]}, expected x86_64 and arm64"
+        for cpu, _sub, offset, size, _align in arches:
+            arch = "x86_64" if cpu == CPU_X86_64 else "arm64"
+            dylibs, exported = _macho_slice(f"{label} [{arch}]", data[offset:offset + size])
+            assert "/usr/lib/libSystem.B.dylib" in dylibs, f"{label} [{arch}] links {sorted(dylibs)}"
+            assert dylibs <= DARWIN_DYLIBS, f"{label} [{arch}] links {sorted(dylibs - DARWIN_DYLIBS)} beyond libSystem"
+            assert exported == want, (
+                f"{label} [{arch}]: exports {sorted(exported - want)[:20]} beyond, lacks {sorted(want - exported)}")
