@@ -13,8 +13,8 @@
 # What is missing is installed: rustup targets; Zig and cargo-zigbuild from PyPI
 # (scripts/release-requirements.txt) into target/release-tools/venv; as root on
 # Debian/Ubuntu the apt package. Otherwise the script names what to install and exits 1.
-# The release profile (fat LTO, stripped) for every target; linux64 builds only
-# the cdylib (`cargo rustc --crate-type cdylib`).
+# The release profile (fat LTO, stripped) for every target; linux64 and win64
+# build only the cdylib (`cargo rustc --crate-type cdylib`).
 set -euo pipefail
 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -68,10 +68,10 @@ echo "tools: $(cargo-zigbuild --version), zig $(python3 -m ziglang version), $(x
 # ------------------------------------------------------------------ builds
 timed "linux64 (glibc 2.17, Zig)" \
     cargo-zigbuild rustc --release --target "$LINUX_TARGET.2.17" --lib --crate-type cdylib
-# win64: cdylib and rlib, as on the host, so that the win64 harness of the tests
-# (`cargo build --target x86_64-pc-windows-gnu --bin heli-fmu`) reuses this build.
+# win64: the cdylib alone. Built together with the rlib (`cargo build --lib`) the
+# DLL measured 2.8 MB instead of 1.5 MB here.
 timed "win64 (mingw-w64 gcc)" \
-    cargo build --release --target "$WIN_TARGET" --lib
+    cargo rustc --release --target "$WIN_TARGET" --lib --crate-type cdylib
 # universal2 exists only for cargo-zigbuild's own build command: it builds both
 # targets and joins them into one fat Mach-O.
 timed "darwin64 (universal2, Zig)" \

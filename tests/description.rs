@@ -12,7 +12,7 @@ use heli_fmu::description::{
     UNITS,
 };
 use heli_fmu::model::layout::{INPUTS, REFERENCES, STATES};
-use heli_fmu::package::{write_fmu, PackageError};
+use heli_fmu::package::{write_fmu, write_fmu_for, PackageError, Platform};
 
 const COMMITTED_COPY: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/modelDescription/modelDescription.xml");
 const MODEL_IDENTIFIER: &str = "Helicopter";
@@ -358,6 +358,47 @@ fn package_holds_description_binary_and_documentation() {
         assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} not documented", v.name);
     }
     assert_eq!(fs::read_dir(&dir).unwrap().count(), 2, "no partial archive left behind");
+    fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn package_holds_one_binary_per_platform_under_fmi_names() {
+    // FMI 2.0, section 2.3: binaries/<platform>/<modelIdentifier>.<dll|so|dylib>.
+    let dir = scratch_dir("platforms");
+    let files = [
+        (Platform::Linux64, "a.so", "elf"),
+        (Platform::Win64, "b.dll", "pe"),
+        (Platform::Darwin64, "c.dylib", "macho"),
+    ];
+    for (_, name, content) in files {
+        fs::write(dir.join(name), content).unwrap();
+    }
+    let paths: Vec<_> = files.iter().map(|(p, name, _)| (*p, dir.join(name))).collect();
+    let binaries: Vec<_> = paths.iter().map(|(p, path)| (*p, path.as_path())).collect();
+    let fmu = dir.join("Helicopter.fmu");
+    write_fmu_for(helicopter(), &binaries, &fmu).expect("write_fmu_for");
+    let mut archive = zip::ZipArchive::new(fs::File::open(&fmu).unwrap()).unwrap();
+    let mut names: Vec<String> = archive.file_names().map(|name| name.expect("entry name").into_owned()).collect();
+    names.sort_unstable();
+    assert_eq!(
+        names,
+        [
+            "binaries/darwin64/Helicopter.dylib",
+            "binaries/linux64/Helicopter.so",
+            "binaries/win64/Helicopter.dll",
+            "documentation/index.html",
+            "modelDescription.xml"
+        ]
+    );
+    for (entry, content) in [
+        ("binaries/linux64/Helicopter.so", "elf"),
+        ("binaries/win64/Helicopter.dll", "pe"),
+        ("binaries/darwin64/Helicopter.dylib", "macho"),
+    ] {
+        let mut text = String::new();
+        archive.by_name(entry).unwrap().read_to_string(&mut text).unwrap();
+        assert_eq!(text, content, "{entry}");
+    }
     fs::remove_dir_all(&dir).ok();
 }
 

@@ -13,6 +13,7 @@
 //! The FMU is built by `cargo run --release -- package` (`scripts/test.sh` runs it
 //! before `cargo test`). If it is missing, these tests FAIL, they never pass
 //! silently. `HELI_FMU=/path/to/Helicopter.fmu` overrides the location.
+#![cfg(not(windows))] // loads the linux64 binary of the packaged FMU; see Cargo.toml
 
 use std::path::PathBuf;
 

@@ -64,13 +64,7 @@ fn initialised<'f>(fmu: &'f Fmu, scenario: &Scenario, with_parameters: bool) -> 
 }
 
 /// Steps `from..to` with the scenario's inputs, one CSV row (round-trip exact) after each step.
-fn continue_run(
-    fmu: &Fmu,
-    instance: &Instance,
-    scenario: &Scenario,
-    from: usize,
-    to: usize,
-) -> Result<String, String> {
+fn continue_run(fmu: &Fmu, instance: &Instance, scenario: &Scenario, from: usize, to: usize) -> Result<String, String> {
     let (reals, integers, mut csv) = outputs(fmu);
     let input_vrs =
         scenario.inputs.iter().map(|(n, _)| instance.vr(n, VarType::Real)).collect::<Result<Vec<_>, _>>()?;
