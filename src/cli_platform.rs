@@ -36,12 +36,15 @@ pub fn run(command: &str, args: &[String]) -> Option<Result<(), String>> {
                 Ok(n) if n > 0 => n,
                 _ => return Some(Err(format!("bench-dostep: STEPS must be a positive integer, not \"{steps}\""))),
             };
-            load(fmus, &format!("{fmus}/bench")).and_then(|fmu| {
+            let work = std::env::temp_dir().join(format!("heli-fmu-bench-{}", std::process::id()));
+            let result = load(fmus, &work.to_string_lossy()).and_then(|fmu| {
                 for (label, ns) in state_transfer::bench_do_step(&fmu, steps)? {
                     println!("{:<8} {label:<40} {ns:8.1} ns/step", platform());
                 }
                 Ok(())
-            })
+            });
+            let _ = std::fs::remove_dir_all(format!("{}.unpacked-{}", work.display(), platform()));
+            result
         }
         ("run-fmus" | "state-save" | "state-resume" | "bench-dostep", _) => {
             Err(format!("wrong arguments for {command}\nusage: heli-fmu {USAGE}"))

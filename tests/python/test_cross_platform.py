@@ -39,22 +39,26 @@ WIN_EXE = TARGET / "x86_64-pc-windows-gnu" / "release" / "heli-fmu.exe"
 WINE = os.environ.get("HELI_WINE", str(REPO / "scripts" / "wine.sh"))
 RELATIVE_TOLERANCE = 1e-12
 
-#: Runs whose results involve a libm function (so the two C runtimes may round
-#: differently), with the function and where it is called. Every other run must
-#: agree bit for bit.
-LIBM_RUNS = {
-    # measurement noise: the polar Box-Muller method, ln (src/sim/noise.rs)
-    "noise": "ln",
-    # the 1-cosine gust input is computed by the harness: cos (src/main_job/scenarios.rs)
-    "s5d_bryson_digital_gust": "cos",
-    # Dryden turbulence filters: exp, powf (src/turbulence/)
-    "s6_turbulence_system": "exp, powf",
+#: Runs that must agree bit for bit: no measurement noise, no turbulence, no
+#: input computed with a libm function. (Their only libm calls are ln and exp in
+#: the scaling of the CARE's sign iteration at initialization; both runtimes gave
+#: the same gain here, so these runs are held to identity.)
+BIT_FOR_BIT = {
+    "s1_open_loop_forward", "s2_forward_state_error_noise_off", "s2_forward_state_error_noise_off_long",
+    "s3_forward_feedforward_noise_off", "s4_axial_climb_state_error_noise_off",
+    "s4_axial_climb_feedforward_noise_off",
 }
+#: Every other run draws Gaussian measurement noise by Marsaglia's polar method
+#: (src/sim/noise.rs), whose ln rounds differently in glibc and in Windows' C
+#: runtime for some arguments; a one-ulp difference in one noise sample then moves
+#: the rest of the run. Scenario 5d adds cos (the 1-cosine gust, computed by the
+#: harness), the system s6 the Dryden filters' exp and powf and the turbulence's own
+#: polar-method noise. They must agree within RELATIVE_TOLERANCE of each column's
+#: largest magnitude.
 
 
-def _run(args: list[str], label: str) -> subprocess.CompletedProcess:
-    result = subprocess.run(args, capture_output=True, text=True, timeout=1800)
-    return result
+def _run(args: list[str]) -> subprocess.CompletedProcess:
+    return subprocess.run(args, capture_output=True, text=True, timeout=1800)
 
 
 def _require_tools():
@@ -63,11 +67,11 @@ def _require_tools():
 
 
 def _host(*args: str) -> subprocess.CompletedProcess:
-    return _run([str(HOST_EXE), *args], "linux64")
+    return _run([str(HOST_EXE), *args])
 
 
 def _win(*args: str) -> subprocess.CompletedProcess:
-    return _run([WINE, str(WIN_EXE), *args], "win64")
+    return _run([WINE, str(WIN_EXE), *args])
 
 
 def _ok(result: subprocess.CompletedProcess, what: str) -> subprocess.CompletedProcess:
@@ -106,25 +110,23 @@ def _compare(a: pathlib.Path, b: pathlib.Path) -> tuple[bool, float]:
     return identical, worst
 
 
-def _libm_reason(stem: str) -> str | None:
-    if stem in LIBM_RUNS:
-        return LIBM_RUNS[stem]
-    return None
-
-
 def test_scenarios_agree_between_linux64_and_win64():
     linux, win = _scenario_runs()
     names = sorted(p.name for p in linux.glob("*.csv"))
     assert len(names) >= 15, f"only {names} in {linux}"
     assert names == sorted(p.name for p in win.glob("*.csv")), "the two runs wrote different CSV files"
+    assert BIT_FOR_BIT <= {n.removesuffix(".csv") for n in names}, "a run of BIT_FOR_BIT is missing"
     report, failures = [], []
     for name in names:
         identical, worst = _compare(linux / name, win / name)
         report.append(f"{name}: {'bit for bit' if identical else f'max rel. difference {worst:.2e}'}")
-        if not identical and worst > RELATIVE_TOLERANCE:
+        if name.removesuffix(".csv") in BIT_FOR_BIT:
+            if not identical:
+                failures.append(report[-1] + " (must be bit for bit)")
+        elif worst > RELATIVE_TOLERANCE:
             failures.append(report[-1])
     print("\n".join(report))
-    assert not failures, "linux64 and win64 disagree beyond 1e-12:\n" + "\n".join(failures)
+    assert not failures, "linux64 and win64 disagree:\n" + "\n".join(failures)
 
 
 def test_state_moves_between_linux64_and_win64_and_continues_identically():
