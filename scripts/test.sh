@@ -198,6 +198,21 @@ FAILED=0
 section "cargo test --release"
 if cargo test --release --no-fail-fast; then section_done ok; else section_done FAILED; FAILED=1; fi
 
+section "cargo test under Wine (win64)"
+# Issue 16: the C-ABI tests (every function in every state, saved states incl. a blob
+# from another process, the ABI's refusals, exact digital stepping against the
+# sampled-loop reference) built for x86_64-pc-windows-gnu and run under Wine
+# (scripts/wine.sh). They link the library statically; the packaged DLL itself is
+# driven under Wine by tests/python/test_cross_platform.py.
+if CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$ROOT/scripts/wine.sh" cargo test --release \
+    --target x86_64-pc-windows-gnu --no-fail-fast \
+    --test state_table --test saved_states --test fmi2_abi --test digital; then
+    section_done ok
+else
+    section_done FAILED
+    FAILED=1
+fi
+
 section "leak check (valgrind)"
 # 10,000 instantiate/initialize/step/get-state/serialize/free cycles (issue 5, proof b).
 if scripts/leak_check.sh; then section_done ok; else section_done FAILED; FAILED=1; fi
