@@ -123,7 +123,11 @@ pub fn write_fmu(description: &Description, shared_library: &Path, out: &Path) -
 /// Writes the `.fmu` of `description` at `out` with one shared library per
 /// platform: `binaries` lists `(platform, built library)`, each stored as
 /// `binaries/<platform>/<modelIdentifier>.<suffix>`. Same atomic write as [`write_fmu`].
-pub fn write_fmu_for(description: &Description, binaries: &[(Platform, &Path)], out: &Path) -> Result<(), PackageError> {
+pub fn write_fmu_for(
+    description: &Description,
+    binaries: &[(Platform, &Path)],
+    out: &Path,
+) -> Result<(), PackageError> {
     let io_error = |path: &Path| {
         let path = path.to_path_buf();
         move |source| PackageError::Io { path, source }
@@ -142,8 +146,8 @@ pub fn write_fmu_for(description: &Description, binaries: &[(Platform, &Path)], 
     let mut partial_name = out.file_name().unwrap_or_default().to_os_string();
     partial_name.push(".partial");
     let partial = out.with_file_name(partial_name);
-    let result =
-        write_archive(description, &partial, &libraries).and_then(|()| fs::rename(&partial, out).map_err(io_error(out)));
+    let result = write_archive(description, &partial, &libraries)
+        .and_then(|()| fs::rename(&partial, out).map_err(io_error(out)));
     if result.is_err() {
         // Best effort: the original error is the one worth reporting.
         let _ = fs::remove_file(&partial);
