@@ -166,7 +166,8 @@ section_done ok
 section "platforms: win64 harness, Wine"
 if ! command -v wine64 >/dev/null 2>&1 && [ ! -x /usr/lib/wine/wine64 ]; then
     if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null 2>&1; then
-        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends wine64 </dev/null
+        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends wine64 </dev/null \
+            || { apt-get update </dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends wine64 </dev/null; }
     else
         echo "scripts/test.sh: Wine is missing: install it with \`sudo apt-get install -y wine64\`" >&2
         exit 1
