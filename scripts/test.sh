@@ -9,8 +9,12 @@
 #   5. cargo test --release                  every Rust test (unit, integration incl. the rust-fmi
 #                                            importer and the call-sequence fuzz test, doc tests),
 #                                            release like the packaged FMU
+#   5b. cargo test --target x86_64-pc-windows-gnu (issue 16): the C-ABI tests as win64
+#                                            programs under Wine (scripts/wine.sh)
 #   6. scripts/leak_check.sh                 10,000 C-ABI cycles under valgrind, zero leaks
 #   7. pytest tests/python                   fmpy, fmutool, libcosimpy, scipy references
+#   3b. scripts/release.sh                every platform in target/fmu (issue 16), then the
+#                                            win64 harness and Wine for the cross-platform tests
 #   8. scripts/fresh_clone_check.sh          the repository stands alone: a clone of HEAD
 #                                            outside the checkout, with its own empty target/,
 #                                            runs the README's first command and produces
@@ -147,6 +151,32 @@ section "main job (target/paper)"
 cargo run --release
 section_done ok
 
+# ------------------------------------------------- issue 16: every platform
+# The release FMUs (scripts/release.sh: linux64 for glibc >= 2.17 and darwin64 by
+# Zig, win64 by mingw-w64 gcc) replace the host-only ones in target/fmu, so that
+# every test below checks what a release ships. Then the win64 harness
+# (`heli-fmu.exe`, for tests/python/test_cross_platform.py) and Wine. Installs, as
+# root on Debian, gcc-mingw-w64-x86-64 and wine64; Zig and cargo-zigbuild come
+# from PyPI, the targets from rustup (inside scripts/release.sh).
+section "platforms: release FMUs"
+scripts/release.sh
+export HELI_PLATFORMS="linux64 win64 darwin64"   # read by the platform tests
+section_done ok
+
+section "platforms: win64 harness, Wine"
+if ! command -v wine64 >/dev/null 2>&1 && [ ! -x /usr/lib/wine/wine64 ]; then
+    if [ "$(id -u)" -eq 0 ] && command -v apt-get >/dev/null 2>&1; then
+        DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends wine64 </dev/null \
+            || { apt-get update </dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends wine64 </dev/null; }
+    else
+        echo "scripts/test.sh: Wine is missing: install it with \`sudo apt-get install -y wine64\`" >&2
+        exit 1
+    fi
+fi
+cargo build --release --target x86_64-pc-windows-gnu --bin heli-fmu
+scripts/wine.sh cmd /c echo "Wine prefix ready: $(/usr/lib/wine/wine64 --version 2>/dev/null || wine64 --version)"
+section_done ok
+
 section "python venv ($VENV)"
 # Refreshed when requirements.txt or the interpreter changes (stamp in the venv).
 STAMP=$VENV/.requirements.stamp
@@ -170,6 +200,21 @@ FAILED=0
 
 section "cargo test --release"
 if cargo test --release --no-fail-fast; then section_done ok; else section_done FAILED; FAILED=1; fi
+
+section "cargo test under Wine (win64)"
+# Issue 16: the C-ABI tests (every function in every state, saved states incl. a blob
+# from another process, the ABI's refusals, exact digital stepping against the
+# sampled-loop reference) built for x86_64-pc-windows-gnu and run under Wine
+# (scripts/wine.sh). They link the library statically; the packaged DLL itself is
+# driven under Wine by tests/python/test_cross_platform.py.
+if CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$ROOT/scripts/wine.sh" cargo test --release \
+    --target x86_64-pc-windows-gnu --no-fail-fast \
+    --test state_table --test saved_states --test fmi2_abi --test digital; then
+    section_done ok
+else
+    section_done FAILED
+    FAILED=1
+fi
 
 section "leak check (valgrind)"
 # 10,000 instantiate/initialize/step/get-state/serialize/free cycles (issue 5, proof b).
