@@ -14,6 +14,7 @@ use std::{env, fs};
 #[allow(dead_code)]
 mod model {
     pub mod layout;
+    pub mod table3;
 }
 
 #[path = "src/control"]
@@ -29,6 +30,7 @@ mod description {
     pub mod helicopter;
     pub mod parts;
     pub mod plant;
+    pub mod scales;
     pub mod turbulence;
     pub mod variables;
     pub mod xml;
@@ -39,7 +41,8 @@ mod description {
 }
 
 /// What this script compiles (a folder: any file in it), so that an edit regenerates the XML.
-const SOURCES: [&str; 4] = ["build.rs", "src/model/layout.rs", "src/control/weights.rs", "src/description"];
+const SOURCES: [&str; 5] =
+    ["build.rs", "src/model/layout.rs", "src/model/table3.rs", "src/control/weights.rs", "src/description"];
 
 fn main() {
     for source in SOURCES {

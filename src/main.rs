@@ -1,31 +1,23 @@
-//! `heli-fmu`: the project's command line.
+//! `heli-fmu`: the project's command line (clap; `heli-fmu <command> --help`).
 //!
 //! - no arguments: the main job — package the FMUs, then run the paper's
 //!   scenarios through the packaged FMUs' C API into `target/paper/`;
 //! - `package`: write every FMU into `target/fmu/`;
-//! - `analyze [--flight axial|forward] [--variant paper|physical] [--json]`:
-//!   eigenvalues, controllability, LQR gain.
+//! - `analyze [--flight axial|forward] [--variant paper|physical] [--json] …`:
+//!   eigenvalues, controllability, LQR gain;
+//! - `campaign SPEC.toml [--jobs N] [--scheduler tcp://HOST:PORT] [--out DIR]`:
+//!   a Monte-Carlo campaign under uncertain Table 3 derivatives (`src/campaign/`).
 
+mod campaign;
 #[path = "cli_analyze.rs"]
 mod cli_analyze;
+mod cli;
 mod main_job;
 
 use std::path::{Path, PathBuf};
 
-const USAGE: &str = "usage: heli-fmu [package | analyze [--flight axial|forward] [--variant paper|physical] [--json]]";
-
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        None => run_main_job(),
-        Some("package") => package().map(|fmus| fmus.iter().for_each(|fmu| println!("wrote {}", fmu.display()))),
-        Some("analyze") => cli_analyze::run(&args[1..]),
-        Some("-h" | "--help" | "help") => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Some(other) => Err(format!("unknown command \"{other}\"\n{USAGE}")),
-    };
+    let result = cli::dispatch();
     if let Err(message) = result {
         eprintln!("error: {message}");
         std::process::exit(1);
@@ -33,7 +25,7 @@ fn main() {
 }
 
 /// `target/`, found from this executable (`target/<profile>/heli-fmu`).
-fn target_dir() -> Result<PathBuf, String> {
+pub(crate) fn target_dir() -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| format!("cannot locate this executable: {e}"))?;
     let profile_dir = exe.parent().ok_or("the executable has no parent directory")?;
     Ok(profile_dir.parent().unwrap_or(profile_dir).to_path_buf())
@@ -72,7 +64,7 @@ fn shared_library() -> Result<PathBuf, String> {
 
 /// Writes `target/fmu/<modelIdentifier>.fmu` for every FMU and the system
 /// `target/fmu/HelicopterSystem.ssp`, and returns their paths, `Helicopter.fmu` first.
-fn package() -> Result<Vec<PathBuf>, String> {
+pub(crate) fn package() -> Result<Vec<PathBuf>, String> {
     let library = shared_library()?;
     let folder = target_dir()?.join("fmu");
     let mut written = heli_fmu::models::ALL
@@ -90,7 +82,7 @@ fn package() -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
-fn run_main_job() -> Result<(), String> {
+pub(crate) fn run_main_job() -> Result<(), String> {
     println!("[1/2] packaging the FMUs");
     let fmus = package()?;
     for fmu in &fmus {
@@ -99,5 +91,25 @@ fn run_main_job() -> Result<(), String> {
     let fmu_dir = fmus[0].parent().ok_or("the FMU has no folder")?;
     println!("[2/2] running the paper's scenarios through the FMU's C API, then the co-simulated system");
     let out_dir = target_dir()?.join("paper");
-    main_job::run(fmu_dir, Path::new(&out_dir))
+    main_job::run(fmu_dir, Path::new(&out_dir))?;
+    campaign_report(fmu_dir, &out_dir)
+}
+
+/// The main job's uncertainty campaign (issue 18): `campaigns/bryson_20pct.toml`
+/// (1,000 runs, ±20 % on every derivative, Bryson digital design at 100 Hz)
+/// into `target/paper/campaign/`, and its summary appended to `REPORT.md`.
+fn campaign_report(fmu_dir: &Path, out_dir: &Path) -> Result<(), String> {
+    const SPEC: &str = include_str!("../campaigns/bryson_20pct.toml");
+    let spec = campaign::spec::Spec::parse(SPEC)?;
+    let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("[3/3] the uncertainty campaign: campaigns/bryson_20pct.toml, {} runs on {jobs} threads", spec.runs);
+    let dir = out_dir.join("campaign");
+    let outputs = campaign::run(&spec, SPEC, fmu_dir, &dir, &campaign::Executor::Local { jobs })?;
+    println!("      {} runs in {:.2} s -> {}", outputs.runs, outputs.seconds, dir.display());
+    let csv = std::fs::read_to_string(&outputs.csv).map_err(|e| format!("{}: {e}", outputs.csv.display()))?;
+    let section = campaign::summary::report_section(&campaign::summary::Table::parse(&csv), outputs.seconds, jobs);
+    let report = out_dir.join("REPORT.md");
+    let mut text = std::fs::read_to_string(&report).map_err(|e| format!("{}: {e}", report.display()))?;
+    text.push_str(&section);
+    std::fs::write(&report, text).map_err(|e| format!("{}: {e}", report.display()))
 }

@@ -67,7 +67,8 @@ fn layout_is_time_parameters_inputs_outputs_calculated() {
     // Parameters: flight, variant, tracking, controller_enabled, Q, R, noise seed/std/period; then the
     // digital controller: controller_type, sample_period, control_delay, actuator_limits, delta_max,
     // weights, x_max.
-    let parameters = 4 + 13 + 4 + 1 + 13 + 1 + (3 + 1 + 4 + 1 + 13);
+    // weights, x_max; then the uncertainty scales of the flown and the design plant (44 each, issue 18).
+    let parameters = 4 + 13 + 4 + 1 + 13 + 1 + (3 + 1 + 4 + 1 + 13) + 2 * 44;
     let calculated = 4 * 13 + 4 * 17 + 13 + 13;
     assert_eq!(count(Causality::Independent), 1);
     assert_eq!(count(Causality::Parameter), parameters);

@@ -32,6 +32,7 @@ fn build(t: &mut Table) {
     parts::actuators(t);
     parts::lqr_weights(t, Choice::Integer);
     parts::measurement_noise(t);
+    crate::description::scales::design_scales(t);
     for (k, state) in STATES.iter().enumerate() {
         t.input(state.name, Binding::MeasuredState(k)).with_unit(state.unit).with_description(format!(
             "{} as measured (the plant's output {}; noise_std[{}] is added, the controller samples it at t0 + k Ts)",

@@ -3,6 +3,7 @@
 //! commands, pilot inputs, gusts and measurement noise.
 
 use crate::description::parts::{self, Choice};
+use crate::description::scales;
 use crate::description::plant::{self as plant_table, gust_enters, A_STRUCTURE, B_STRUCTURE};
 use crate::description::variables::{
     gain_unit, lowercase_first, value_references_where, Binding, Causality, DefaultExperiment, Dependencies, Initial,
@@ -33,6 +34,8 @@ fn build(t: &mut Table) {
     parts::actuators(t);
     parts::lqr_weights(t, Choice::Enumeration);
     parts::measurement_noise(t);
+    scales::plant_scales(t);
+    scales::design_scales(t);
     parts::references(t);
     for (k, input) in INPUTS.iter().enumerate() {
         let description = lowercase_first(input.description);
@@ -92,18 +95,19 @@ fn structure(table: &[Variable], v: &Variable) -> Structure {
     let is_initial_unknown = v.causality == Causality::CalculatedParameter
         || (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
         || v.derivative_of.is_some();
-    let plant = |k: &Variable| matches!(k.binding, Binding::FlightCondition | Binding::ModelVariant);
+    let plant = |k: &Variable| matches!(k.binding, Binding::FlightCondition | Binding::ModelVariant | Binding::Scale(_));
     let initial = is_initial_unknown.then(|| match v.binding {
         // The LQR design of the chosen plant with the chosen weights, whether
         // or not the controller acts.
-        Binding::Gain(..) => {
-            Dependencies::Only(value_references_where(table, |k| parts::is_design_parameter(k.binding)))
-        }
+        Binding::Gain(..) => Dependencies::Only(value_references_where(table, |k| {
+            parts::is_design_parameter(k.binding) || matches!(k.binding, Binding::DesignScale(_))
+        })),
         Binding::DigitalGain(..) => Dependencies::Only(value_references_where(table, |k| {
             parts::is_design_parameter(k.binding)
                 || matches!(
                     k.binding,
-                    Binding::ControllerEnabled
+                    Binding::DesignScale(_)
+                        | Binding::ControllerEnabled
                         | Binding::ControllerType
                         | Binding::SamplePeriod
                         | Binding::ControlDelay

@@ -10,6 +10,7 @@ pub mod controller;
 pub mod helicopter;
 pub mod parts;
 pub mod plant;
+pub mod scales;
 pub mod turbulence;
 pub mod variables;
 

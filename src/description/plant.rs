@@ -27,6 +27,7 @@ pub static INFO: ModelInfo = ModelInfo {
 fn build(t: &mut Table) {
     t.time();
     parts::plant_choice(t, Choice::Integer);
+    crate::description::scales::plant_scales(t);
     for (k, input) in INPUTS.iter().enumerate() {
         t.input(format!("delta_{}", input.name), Binding::Control(k)).with_unit(input.unit).with_description(format!(
             "Applied {} (held over each step: the plant is exact for piecewise-constant controls)",
@@ -105,7 +106,7 @@ fn plant_derivative(table: &[Variable], row: usize) -> Vec<u32> {
 }
 
 fn structure(table: &[Variable], v: &Variable) -> Structure {
-    let plant = |k: &Variable| matches!(k.binding, Binding::FlightCondition | Binding::ModelVariant);
+    let plant = |k: &Variable| matches!(k.binding, Binding::FlightCondition | Binding::ModelVariant | Binding::Scale(_));
     match v.binding {
         // An output that is a continuous state depends on that state only (in
         // Model Exchange it is a known; in Co-Simulation it moves only during

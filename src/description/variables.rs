@@ -193,6 +193,11 @@ pub enum Binding {
     TurbulenceSigma(usize),
     /// `scale_length[k]`: the turbulence scale length of axis u, v, w.
     TurbulenceLength(usize),
+    /// `scale_<name>`: the uncertainty scale of the flown plant on row `k` of
+    /// Table 3 (`model::table3::NAMES[k]`).
+    Scale(usize),
+    /// `design_scale_<name>`: the same for the plant the controller is designed on.
+    DesignScale(usize),
 }
 
 /// One `ScalarVariable`.

@@ -30,7 +30,7 @@ const PALETTE: [RGBColor; 4] = [
 ];
 const COMMAND: RGBColor = RGBColor(90, 90, 90);
 
-fn register_font() -> Result<(), String> {
+pub(crate) fn register_font() -> Result<(), String> {
     static ONCE: Once = Once::new();
     let mut result = Ok(());
     ONCE.call_once(|| {

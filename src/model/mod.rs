@@ -5,6 +5,7 @@
 
 pub mod layout;
 pub mod paper;
+pub mod scales;
 pub mod table3;
 
 use layout::{input as i, state as s, GUST_STATE, N_EXOGENOUS, N_GUSTS, N_INPUTS, N_STATES};

@@ -14,14 +14,41 @@ macro_rules! table3 {
         /// Table 3, column "Forward Flight".
         pub const FORWARD: Parameters = Parameters { $( $name: $forward, )* };
 
+        /// The name of every parameter as printed in Table 3, in table order.
+        pub const NAMES: &[&str] = &[ $( stringify!($name), )* ];
+        /// What each parameter is (with its unit), in the order of [`NAMES`].
+        pub const DESCRIPTIONS: &[&str] = &[ $( $doc, )* ];
+        const _: () = assert!(NAMES.len() == COUNT, "COUNT must equal the rows of Table 3");
+
         impl Parameters {
             /// Every parameter as `(name as printed in Table 3, value)`, in table order.
             pub fn entries(&self) -> Vec<(&'static str, f64)> {
                 vec![ $( (stringify!($name), self.$name), )* ]
             }
+
+            /// Every parameter multiplied by its factor: `factors[k]` scales the
+            /// `k`-th entry of [`NAMES`] (the uncertainty scales of `model::scales`).
+            #[allow(unused_assignments)] // the last increment of `k`
+            pub fn scaled(&self, factors: &[f64; COUNT]) -> Parameters {
+                let mut k = 0;
+                Parameters {
+                    $( $name: {
+                        let value = self.$name * factors[k];
+                        k += 1;
+                        value
+                    }, )*
+                }
+            }
         }
     };
 }
+
+/// How many parameters Table 3 has (its rows).
+pub const COUNT: usize = 46;
+
+/// The Table 3 rows that enter no equation of the paper (eq. (11) uses neither),
+/// so that scaling them would change nothing: they get no uncertainty scale.
+pub const IN_NO_EQUATION: [&str; 2] = ["hcg", "tauped"];
 
 table3! {
     tauf: 0.04631, 0.03463, "Main-rotor flapping time constant (s)";

@@ -83,6 +83,16 @@ fn item_name(
     ty.item(v).map(|item| item.name).ok_or_else(|| format!("{} = {v} is not a legal {}", variable.name, ty.name))
 }
 
+/// An uncertainty scale: finite and >= 0 (`model::scales::check` also keeps
+/// the time constants' scales > 0, when the simulation starts).
+fn scale(value: Value, variable: &Variable) -> ModelResult<f64> {
+    let v = real(value, variable)?;
+    if !(v.is_finite() && v >= 0.0) {
+        return Err(format!("{} = {v}: a scale must be finite and >= 0", variable.name));
+    }
+    Ok(v)
+}
+
 fn unknown(variable: &Variable) -> String {
     format!("internal error: {} has no binding in this FMU", variable.name)
 }
@@ -133,6 +143,8 @@ impl<T: Simulated> Model for SimulationModel<T> {
                 }
                 config.noise_period = v
             }
+            Binding::Scale(k) => config.plant_scales[k] = scale(value, variable)?,
+            Binding::DesignScale(k) => config.design_scales[k] = scale(value, variable)?,
             _ => return store_digital_parameter(config, variable, value),
         }
         Ok(())
@@ -165,6 +177,8 @@ impl<T: Simulated> Model for SimulationModel<T> {
             Binding::Pilot(k) | Binding::Control(k) => Value::Real(inputs.pilot[k]),
             Binding::Gust(k) => Value::Real(inputs.gust[k]),
             Binding::MeasuredState(k) => Value::Real(inputs.measured[k]),
+            Binding::Scale(k) => Value::Real(c.plant_scales[k]),
+            Binding::DesignScale(k) => Value::Real(c.design_scales[k]),
             _ => return load_digital_parameter(c, variable),
         })
     }

@@ -4,7 +4,8 @@ use crate::control::digital::{ControlDelay, MAX_SAMPLE_PERIOD};
 use crate::control::tracking::TrackingLaw;
 use crate::control::weights::{DELTA_MAX, PAPER_Q_DIAG, PAPER_R_DIAG, X_MAX};
 use crate::model::layout::{INPUTS, N_INPUTS, N_STATES, STATES};
-use crate::model::{FlightCondition, Variant};
+use crate::model::scales::{self, Scales, NOMINAL};
+use crate::model::{FlightCondition, Plant, Variant};
 
 /// Shortest noise sample period (s): a shorter one would split every step into
 /// millions of pieces.
@@ -92,6 +93,11 @@ pub struct Config {
     /// The plant is outside (another FMU, `HelicopterController.fmu`): the
     /// states are the measured inputs, not integrated here.
     pub plant_outside: bool,
+    /// Uncertainty scales of the flown plant (`scale_<Table 3 name>`).
+    pub plant_scales: Scales,
+    /// Uncertainty scales of the plant the controller is designed on
+    /// (`design_scale_<Table 3 name>`).
+    pub design_scales: Scales,
 }
 
 impl Default for Config {
@@ -115,6 +121,8 @@ impl Default for Config {
             weights: WeightSet::Custom,
             x_max: X_MAX,
             plant_outside: false,
+            plant_scales: NOMINAL,
+            design_scales: NOMINAL,
         }
     }
 }
@@ -194,7 +202,20 @@ impl Config {
                 )));
             }
         }
+        scales::check(&self.plant_scales, "scale_").map_err(InvalidParameter)?;
+        scales::check(&self.design_scales, "design_scale_").map_err(InvalidParameter)?;
         Ok(())
+    }
+
+    /// The plant that is flown: Table 3 times the `scale_*` parameters.
+    pub fn flown_plant(&self) -> Plant {
+        Plant::scaled(self.flight, self.variant, &self.plant_scales)
+    }
+
+    /// The plant the controller is designed on: Table 3 times the
+    /// `design_scale_*` parameters (nominal unless they are set).
+    pub fn design_plant(&self) -> Plant {
+        Plant::scaled(self.flight, self.variant, &self.design_scales)
     }
 
     /// The diagonals of the LQR weights `Q` and `R` the design uses.

@@ -35,6 +35,7 @@ use crate::model::{ExogenousMatrix, FlightCondition, Plant, SystemMatrix, Varian
 use std::sync::OnceLock;
 
 /// `A` and `G = [B E]` of one plant.
+#[derive(Clone)]
 struct OpenLoop {
     a: SystemMatrix,
     g: ExogenousMatrix,
@@ -67,6 +68,18 @@ fn open_loop(flight: FlightCondition, variant: Variant) -> &'static OpenLoop {
     &plants[f * Variant::ALL.len() + v]
 }
 
+/// The open-loop matrices of the flown plant of `config`: the shared table for
+/// nominal scales, else built from the scaled Table 3 on the stack (no
+/// allocation either way; the scaled case costs a rebuild per call).
+fn flown_open_loop(config: &super::Config) -> std::borrow::Cow<'static, OpenLoop> {
+    if crate::model::scales::is_nominal(&config.plant_scales) {
+        std::borrow::Cow::Borrowed(open_loop(config.flight, config.variant))
+    } else {
+        let plant = config.flown_plant();
+        std::borrow::Cow::Owned(OpenLoop { a: plant.a, g: plant.exogenous_matrix() })
+    }
+}
+
 #[cold]
 fn time_refused(message: String) -> SimError {
     SimError::InvalidStep(message)
@@ -83,7 +96,7 @@ impl Simulation {
     /// (13 entries). Allocation-free: the plant's matrices are shared statics.
     #[inline]
     pub fn exchange_derivatives(&self, out: &mut [f64]) {
-        let plant = open_loop(self.config.flight, self.config.variant);
+        let plant = flown_open_loop(&self.config);
         let mut e: ExogenousVector = self.held;
         if self.continuous_law() {
             // δ = δ_e − K x (by reference: `self.gain * self.x` would copy K).
@@ -271,7 +284,7 @@ impl Simulation {
     /// `∂x'_i/∂x_k` between events: `(A − B K)[i, k]` for the continuous loop,
     /// `A[i, k]` for the digital loop (its control is held) and the open loop.
     pub fn state_jacobian(&self) -> SystemMatrix {
-        let plant = open_loop(self.config.flight, self.config.variant);
+        let plant = flown_open_loop(&self.config);
         if self.continuous_law() {
             let b = plant.g.fixed_columns::<N_INPUTS>(0);
             plant.a - b * self.gain
@@ -282,6 +295,6 @@ impl Simulation {
 
     /// `G = [B E]` of the plant: `∂x'/∂[δ; g]`.
     pub fn exogenous_jacobian(&self) -> ExogenousMatrix {
-        open_loop(self.config.flight, self.config.variant).g
+        flown_open_loop(&self.config).g
     }
 }

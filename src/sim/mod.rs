@@ -123,7 +123,9 @@ impl Simulation {
         if !start_time.is_finite() {
             return Err(SimError::InvalidStep(format!("start time {start_time} is not finite")));
         }
-        let plant = Plant::new(config.flight, config.variant);
+        // The controller (gains, feedforward) knows the design plant; the
+        // open-loop eigenvalues are those of the flown one.
+        let plant = config.design_plant();
         let (q_diag, r_diag) = config.weight_diagonals();
         let q = StateWeight::from_diagonal(&SVector::from(q_diag));
         let r = InputWeight::from_diagonal(&SVector::from(r_diag));
@@ -159,7 +161,7 @@ impl Simulation {
         } else {
             None
         };
-        let open_loop_eigenvalues = analysis::eigenvalues(&plant.a);
+        let open_loop_eigenvalues = analysis::eigenvalues(&config.flown_plant().a);
         let noise = MeasurementNoise::new(config.noise_std, config.noise_period, config.noise_seed, start_time);
         let noise_active = noise.is_active();
         let noise_splits = config.controller_enabled && !config.is_digital() && noise_active;
@@ -200,7 +202,7 @@ impl Simulation {
 
     /// The plant of the configured flight condition and variant (rebuilt from Table 3).
     pub fn plant(&self) -> Plant {
-        Plant::new(self.config.flight, self.config.variant)
+        self.config.flown_plant()
     }
 
     /// The continuous LQR gain `K` of the design (also when it does not act).
@@ -621,7 +623,7 @@ impl Simulation {
 /// `(F, G)` of `x' = F x + G e` for a configuration: `A − B K` for the acting
 /// continuous loop, `A` for the digital loop and the open loop; `G = [B E]`.
 fn system_of(config: &Config, gain: &Gain, digital: bool) -> (SystemMatrix, ExogenousMatrix) {
-    let plant = Plant::new(config.flight, config.variant);
+    let plant = config.flown_plant();
     let f = if config.controller_enabled && !digital { plant.a - plant.b * gain } else { plant.a };
     (f, plant.exogenous_matrix())
 }

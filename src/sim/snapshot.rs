@@ -157,6 +157,8 @@ pub fn write_config(w: &mut Writer, c: &Config) {
     w.u8(code_of(c.weights, &WEIGHT_CODES));
     w.f64s(&c.x_max);
     w.bool(c.plant_outside);
+    w.f64s(&c.plant_scales);
+    w.f64s(&c.design_scales);
 }
 
 /// The inverse of [`write_config`], validated.
@@ -179,6 +181,8 @@ pub fn read_config(r: &mut Reader) -> Result<Config, DecodeError> {
         weights: decode_code(r.u8()?, &WEIGHT_CODES, "weight set")?,
         x_max: r.f64s()?,
         plant_outside: r.bool("plant outside")?,
+        plant_scales: r.f64s()?,
+        design_scales: r.f64s()?,
     };
     config.validate().map_err(|e| DecodeError(format!("serialized state holds an invalid parameter: {e}")))?;
     Ok(config)

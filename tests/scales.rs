@@ -1,0 +1,201 @@
+//! The uncertainty scales (issue 18) through the C ABI: a `scale_<name>`
+//! reaches A and B of the flown plant (checked entry by entry against Table 3
+//! as transcribed in `data/table3.csv`, times the factor, written out here), a
+//! `design_scale_<name>` reaches only the design, and bad values are refused.
+
+mod common;
+
+use common::Logger;
+use heli_fmu::description::{controller, helicopter, plant, Description};
+use heli_fmu::fmi2::exports::*;
+use heli_fmu::fmi2::types::*;
+use heli_fmu::model::layout::{state, N_STATES};
+use heli_fmu::model::scales::NOMINAL;
+use heli_fmu::model::{FlightCondition, Plant, Variant};
+use std::collections::HashMap;
+
+struct Fmu {
+    d: &'static Description,
+    c: Fmi2Component,
+    _logger: Logger,
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+impl Fmu {
+    fn new(d: &'static Description, fmu_type: std::ffi::c_int) -> Fmu {
+        let logger = Logger::new();
+        let c = logger.instantiate("scales", fmu_type, d.guid, false);
+        assert!(!c.is_null(), "{}: instantiate", d.model_identifier());
+        Fmu { d, c, _logger: logger }
+    }
+
+    fn vr(&self, name: &str) -> u32 {
+        self.d.variables.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    }
+
+    fn set(&self, name: &str, value: f64) -> Status {
+        unsafe { fmi2SetReal(self.c, &self.vr(name), 1, &value) }
+    }
+
+    fn get(&self, name: &str) -> f64 {
+        let mut value = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &self.vr(name), 1, &mut value) }, Status::Ok, "get {name}");
+        value
+    }
+
+    fn initialize(&self) -> Status {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(self.c), Status::Ok);
+            fmi2ExitInitializationMode(self.c)
+        }
+    }
+}
+
+/// `data/table3.csv`, forward-flight column, by name.
+fn table3_forward() -> HashMap<String, f64> {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/data/table3.csv")).unwrap();
+    text.lines()
+        .skip(1)
+        .map(|line| {
+            let cells: Vec<&str> = line.split(',').collect();
+            (cells[0].to_string(), cells[2].parse().unwrap())
+        })
+        .collect()
+}
+
+fn close(got: f64, want: f64) -> bool {
+    (got - want).abs() <= 1e-12 * want.abs().max(1.0)
+}
+
+/// `der(x)` in Model Exchange at `x` with the collective at `col`, open loop,
+/// forward flight, paper variant, the given scales.
+fn derivatives(d: &'static Description, scales: &[(&str, f64)], x: &[f64; N_STATES], col: f64) -> [f64; N_STATES] {
+    let fmu = Fmu::new(d, FMI2_MODEL_EXCHANGE);
+    if let Some(v) = d.variables.by_name("controller_enabled") {
+        assert_eq!(unsafe { fmi2SetBoolean(fmu.c, &v.value_reference, 1, &FMI2_FALSE) }, Status::Ok);
+    }
+    for (name, value) in scales {
+        assert_eq!(fmu.set(name, *value), Status::Ok, "set {name}");
+    }
+    let col_input = if d.variables.by_name("pilot_col").is_some() { "pilot_col" } else { "delta_col" };
+    assert_eq!(fmu.set(col_input, col), Status::Ok);
+    assert_eq!(fmu.initialize(), Status::Ok);
+    unsafe {
+        assert_eq!(fmi2EnterContinuousTimeMode(fmu.c), Status::Ok);
+        assert_eq!(fmi2SetContinuousStates(fmu.c, x.as_ptr(), N_STATES), Status::Ok);
+        let mut dx = [f64::NAN; N_STATES];
+        assert_eq!(fmi2GetDerivatives(fmu.c, dx.as_mut_ptr(), N_STATES), Status::Ok);
+        dx
+    }
+}
+
+#[test]
+fn a_flown_scale_reaches_a_and_b_of_both_plant_fmus() {
+    let t = table3_forward();
+    let scales = [("scale_Xu", 1.5), ("scale_Ma", 0.5), ("scale_Zcol", 2.0), ("scale_Mcol", 0.25)];
+    // x = e_u + e_a: der(u) = Xu u + Xa a (eq. 1), der(q) = Mu u + Ma a + Mcol col (eq. 5),
+    // der(w) = Za a + Zcol col (eq. 3; forward flight, paper variant).
+    let mut x = [0.0; N_STATES];
+    x[state::U] = 1.0;
+    x[state::A] = 1.0;
+    let col = 0.1;
+    for d in [helicopter(), plant()] {
+        let dx = derivatives(d, &scales, &x, col);
+        let want_u = 1.5 * t["Xu"] + t["Xa"];
+        let want_q = t["Mu"] + 0.5 * t["Ma"] + 0.25 * t["Mcol"] * col;
+        let want_w = t["Za"] + 2.0 * t["Zcol"] * col;
+        assert!(close(dx[state::U], want_u), "{}: der(u) {} != {want_u}", d.model_identifier(), dx[state::U]);
+        assert!(close(dx[state::Q], want_q), "{}: der(q) {} != {want_q}", d.model_identifier(), dx[state::Q]);
+        assert!(close(dx[state::W], want_w), "{}: der(w) {} != {want_w}", d.model_identifier(), dx[state::W]);
+        // And the unscaled FMU gives the unscaled entries (the scale is what moved them).
+        let nominal = derivatives(d, &[], &x, col);
+        assert!(close(nominal[state::U], t["Xu"] + t["Xa"]));
+        assert!(close(nominal[state::Q], t["Mu"] + t["Ma"] + t["Mcol"] * col));
+    }
+}
+
+#[test]
+fn a_scale_of_a_time_constant_reaches_the_physical_rotor_row() {
+    // Physical variant: τf a' = −a − τf q + …, divided by τf: der(a) at a = 1 is −1/τf.
+    let t = table3_forward();
+    let fmu = Fmu::new(plant(), FMI2_MODEL_EXCHANGE);
+    let variant = plant().variables.by_name("model_variant").unwrap().value_reference;
+    assert_eq!(unsafe { fmi2SetInteger(fmu.c, &variant, 1, &2) }, Status::Ok);
+    assert_eq!(fmu.set("scale_tauf", 2.0), Status::Ok);
+    assert_eq!(fmu.initialize(), Status::Ok);
+    let mut x = [0.0; N_STATES];
+    x[state::A] = 1.0;
+    let mut dx = [f64::NAN; N_STATES];
+    unsafe {
+        assert_eq!(fmi2EnterContinuousTimeMode(fmu.c), Status::Ok);
+        assert_eq!(fmi2SetContinuousStates(fmu.c, x.as_ptr(), N_STATES), Status::Ok);
+        assert_eq!(fmi2GetDerivatives(fmu.c, dx.as_mut_ptr(), N_STATES), Status::Ok);
+    }
+    let want = -1.0 / (2.0 * t["tauf"]);
+    assert!(close(dx[state::A], want), "der(a) {} != {want}", dx[state::A]);
+}
+
+/// `K[1..4, 1..13]` and the open-loop eigenvalues' real parts of a Helicopter.fmu
+/// with these parameters, after initialization.
+fn gain_and_eigenvalues(parameters: &[(&str, f64)]) -> (Vec<f64>, Vec<f64>) {
+    let fmu = Fmu::new(helicopter(), FMI2_CO_SIMULATION);
+    for (name, value) in parameters {
+        assert_eq!(fmu.set(name, *value), Status::Ok, "set {name}");
+    }
+    assert_eq!(fmu.initialize(), Status::Ok);
+    let k = (1..=4).flat_map(|i| (1..=13).map(move |j| format!("K[{i},{j}]"))).map(|n| fmu.get(&n)).collect();
+    let eig = (1..=13).map(|i| fmu.get(&format!("eig_re[{i}]"))).collect();
+    (k, eig)
+}
+
+#[test]
+fn a_flown_scale_leaves_the_design_and_a_design_scale_leaves_the_plant() {
+    let (k0, eig0) = gain_and_eigenvalues(&[]);
+    let (k_flown, eig_flown) = gain_and_eigenvalues(&[("scale_Ma", 0.6)]);
+    let (k_design, eig_design) = gain_and_eigenvalues(&[("design_scale_Ma", 0.6)]);
+    assert_eq!(k_flown, k0, "scale_Ma must not reach the controller's design");
+    assert_ne!(eig_flown, eig0, "scale_Ma must reach the flown plant's eigenvalues");
+    assert_ne!(k_design, k0, "design_scale_Ma must reach the design");
+    assert_eq!(eig_design, eig0, "design_scale_Ma must not reach the flown plant");
+}
+
+#[test]
+fn nominal_scales_build_the_unscaled_plant_bit_for_bit() {
+    for flight in FlightCondition::ALL {
+        for variant in Variant::ALL {
+            assert_eq!(Plant::scaled(flight, variant, &NOMINAL), Plant::new(flight, variant));
+        }
+    }
+}
+
+#[test]
+fn every_fmu_with_a_plant_or_a_design_declares_its_scales() {
+    // 46 rows of Table 3 less hcg and tauped (in no equation): 44 scales each.
+    let count = |d: &Description, prefix: &str| {
+        d.variables.all().iter().filter(|v| v.name.starts_with(prefix) && v.start.is_some()).count()
+    };
+    assert_eq!(count(helicopter(), "scale_"), 44);
+    assert_eq!(count(helicopter(), "design_scale_"), 44);
+    assert_eq!(count(plant(), "scale_"), 44);
+    assert_eq!(count(plant(), "design_scale_"), 0);
+    assert_eq!(count(controller(), "design_scale_"), 44);
+    assert_eq!(count(controller(), "scale_X"), 0);
+    assert!(helicopter().variables.by_name("scale_hcg").is_none());
+}
+
+#[test]
+fn bad_scales_are_refused() {
+    let fmu = Fmu::new(plant(), FMI2_CO_SIMULATION);
+    assert_eq!(fmu.set("scale_Xu", -0.5), Status::Error);
+    assert_eq!(fmu.set("scale_Xu", f64::NAN), Status::Error);
+    assert_eq!(fmu.set("scale_Xu", 0.0), Status::Ok, "a derivative may be scaled to zero");
+    // A time constant's scale of 0 is refused when the plant is built.
+    assert_eq!(fmu.set("scale_taus", 0.0), Status::Ok);
+    assert_eq!(fmu.initialize(), Status::Error);
+}
