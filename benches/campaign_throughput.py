@@ -90,7 +90,7 @@ def main():
     c = args.runs / ours(args.runs, "--jobs", "2")[0]
     print(f"(c) heli-fmu campaign --jobs 2:    {c:.1f} runs/s  ({c / b:.2f}x (b))")
     from distributed import LocalCluster
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
         ours(40, "--scheduler", cluster.scheduler_address, "--chunk", "20")  # warm the workers
         d = args.runs / ours(args.runs, "--scheduler", cluster.scheduler_address, "--chunk", "100")[0]
     print(f"(d) heli-fmu campaign, dask 2 workers: {d:.1f} runs/s  ({d / c:.2f}x (c))")

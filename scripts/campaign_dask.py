@@ -27,6 +27,22 @@ def run_chunk(exe, fmu_dir, spec_text, first, count):
     return done.stdout
 
 
+def probe(address, timeout):
+    """Fails at once on a refused or unresolvable tcp:// address (the dask client
+    would retry until its timeout)."""
+    import socket
+    from urllib.parse import urlsplit
+    parts = urlsplit(address)
+    if parts.scheme != "tcp" or not parts.hostname or not parts.port:
+        print(f"cannot reach the dask scheduler at {address}: expected tcp://HOST:PORT", file=sys.stderr)
+        sys.exit(3)
+    try:
+        socket.create_connection((parts.hostname, parts.port), timeout=timeout).close()
+    except OSError as e:
+        print(f"cannot reach the dask scheduler at {address}: {e}", file=sys.stderr)
+        sys.exit(3)
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--scheduler", required=True)
@@ -42,6 +58,7 @@ def main():
     except ImportError as e:
         print(f"the Python of HELI_PYTHON ({sys.executable}) has no dask.distributed: {e}", file=sys.stderr)
         sys.exit(4)
+    probe(args.scheduler, args.timeout)
     try:
         client = Client(args.scheduler, timeout=args.timeout)
     except Exception as e:  # OSError, TimeoutError, ValueError for a bad address

@@ -16,6 +16,7 @@ pub mod progress;
 pub mod random;
 pub mod runner;
 pub mod spec;
+pub mod split;
 pub mod summary;
 pub mod table;
 
@@ -48,12 +49,19 @@ pub fn read_spec(path: &Path) -> Result<(Spec, String), String> {
 
 /// Loads the FMUs a spec needs from `fmu_dir`, unpacked under `work_dir`.
 pub fn load_fmus(spec: &Spec, fmu_dir: &Path, work_dir: &Path) -> Result<Fmus, String> {
-    let helicopter = Fmu::load(&fmu_dir.join("Helicopter.fmu"), &work_dir.join("Helicopter"))?;
-    let turbulence = match spec.scenario.turbulence {
-        Some(_) => Some(Fmu::load(&fmu_dir.join("Turbulence.fmu"), &work_dir.join("Turbulence"))?),
-        None => None,
+    let load = |name: &str, wanted: bool| -> Result<Option<Fmu>, String> {
+        if !wanted {
+            return Ok(None);
+        }
+        Fmu::load(&fmu_dir.join(format!("{name}.fmu")), &work_dir.join(name)).map(Some)
     };
-    Ok(Fmus { helicopter, turbulence })
+    let split = spec.system == "split";
+    Ok(Fmus {
+        helicopter: load("Helicopter", !split)?,
+        plant: load("HelicopterPlant", split)?,
+        controller: load("HelicopterController", split)?,
+        turbulence: load("Turbulence", spec.scenario.turbulence.is_some())?,
+    })
 }
 
 /// The rows of runs `first .. first + count`, sorted by run index, computed

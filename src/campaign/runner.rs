@@ -45,10 +45,61 @@ pub fn sample(spec: &Spec, index: u64) -> Sample {
 }
 
 /// The FMUs a run needs, loaded once per process and shared by its threads
-/// (instances are per run).
+/// (instances are per run): `Helicopter.fmu` for the monolith, the plant and
+/// the controller for the split system, `Turbulence.fmu` for turbulence.
 pub struct Fmus {
-    pub helicopter: Fmu,
+    pub helicopter: Option<Fmu>,
+    pub plant: Option<Fmu>,
+    pub controller: Option<Fmu>,
     pub turbulence: Option<Fmu>,
+}
+
+/// Sets a choice by its item name, as an Enumeration (the monolith) or as
+/// the Integer the split FMUs declare it as (libcosim ignores Enumerations).
+pub fn set_choice(instance: &Instance<'_>, name: &str, item: &str) -> Result<(), String> {
+    use heli_fmu::description::{CONTROLLER_TYPE, FLIGHT_CONDITION, MODEL_VARIANT, WEIGHT_SET};
+    if instance.description().variable(name)?.var_type == VarType::Enumeration {
+        return instance.set_enum(name, item);
+    }
+    let ty = match name {
+        "flight_condition" => &FLIGHT_CONDITION,
+        "model_variant" => &MODEL_VARIANT,
+        "weights" => &WEIGHT_SET,
+        "controller_type" => &CONTROLLER_TYPE,
+        other => return Err(format!("{other} is not a choice")),
+    };
+    instance.set_integer(name, ty.value_of(item))
+}
+
+/// The commanded value of every reference input (0 unless the spec commands it).
+pub fn references(spec: &Spec) -> [f64; 6] {
+    let mut references = [0.0; 6];
+    for (name, value) in &spec.scenario.commands {
+        let k = REFERENCES.iter().position(|r| r.name == name).expect("the spec checked the name");
+        references[k] = *value;
+    }
+    references
+}
+
+/// Adds the spec's 1-cosine gust at time `t` to `gust` (u, v, w).
+pub fn gust_at(spec: &Spec, t: f64, gust: &mut [f64; 3]) {
+    if let Some(g) = &spec.scenario.gust {
+        let phase = (t - g.start) / g.length;
+        if (0.0..=1.0).contains(&phase) {
+            gust[g.axis] += 0.5 * g.amplitude * (1.0 - (std::f64::consts::TAU * phase).cos());
+        }
+    }
+}
+
+/// A `Turbulence.fmu` instance with the run's seed, if the scenario has turbulence.
+pub fn turbulence_instance<'f>(fmus: &'f Fmus, spec: &Spec, sample: &Sample) -> Result<Option<Instance<'f>>, String> {
+    let (Some(fmu), Some(t)) = (&fmus.turbulence, &spec.scenario.turbulence) else { return Ok(None) };
+    let instance = fmu.instantiate(&format!("turbulence{}", sample.index), false)?;
+    instance.set_integer("seed", sample.turbulence_seed)?;
+    instance.set_real("wind_20ft", t.wind_20ft)?;
+    instance.set_real("airspeed", t.airspeed)?;
+    instance.set_real("altitude", t.altitude)?;
+    Ok(Some(instance))
 }
 
 /// Value references of what a run exchanges at every step.
@@ -62,8 +113,12 @@ struct Wiring {
 /// Runs one sample; an error (a refused parameter, a failed design, a failed
 /// step) is returned as text for the run's row.
 pub fn run(fmus: &Fmus, spec: &Spec, sample: &Sample) -> Result<Metrics, String> {
+    if spec.system == "split" {
+        return super::split::run(fmus, spec, sample);
+    }
     let s = &spec.scenario;
-    let heli = fmus.helicopter.instantiate(&format!("run{}", sample.index), false)?;
+    let helicopter = fmus.helicopter.as_ref().ok_or("the monolith needs Helicopter.fmu")?;
+    let heli = helicopter.instantiate(&format!("run{}", sample.index), false)?;
     heli.set_enum("flight_condition", &s.flight_condition)?;
     heli.set_enum("model_variant", &s.model_variant)?;
     heli.set_enum("controller_type", &s.controller)?;
@@ -81,23 +136,8 @@ pub fn run(fmus: &Fmus, spec: &Spec, sample: &Sample) -> Result<Metrics, String>
     for ((k, _), value) in spec.scales.iter().zip(&sample.scales) {
         heli.set_real(&format!("scale_{}", NAMES[*k]), *value)?;
     }
-    let turbulence = match (&fmus.turbulence, &s.turbulence) {
-        (Some(fmu), Some(t)) => {
-            let instance = fmu.instantiate(&format!("turbulence{}", sample.index), false)?;
-            instance.set_integer("seed", sample.turbulence_seed)?;
-            instance.set_real("wind_20ft", t.wind_20ft)?;
-            instance.set_real("airspeed", t.airspeed)?;
-            instance.set_real("altitude", t.altitude)?;
-            Some(instance)
-        }
-        _ => None,
-    };
+    let turbulence = turbulence_instance(fmus, spec, sample)?;
     let wiring = wiring(&heli, turbulence.as_ref())?;
-    let mut references = [0.0; 6];
-    for (name, value) in &s.commands {
-        let k = REFERENCES.iter().position(|r| r.name == name).expect("the spec checked the name");
-        references[k] = *value;
-    }
     for instance in std::iter::once(&heli).chain(turbulence.as_ref()) {
         instance.setup_experiment(0.0, Some(s.stop_time))?;
         instance.enter_initialization_mode()?;
@@ -109,7 +149,7 @@ pub fn run(fmus: &Fmus, spec: &Spec, sample: &Sample) -> Result<Metrics, String>
         instance.exit_initialization_mode()?;
     }
 
-    let mut metrics = Accumulator::new(references, s.transient, s.state_bound, s.settle_band);
+    let mut metrics = Accumulator::new(references(spec), s.transient, s.state_bound, s.settle_band);
     let steps = (s.stop_time / s.step).round() as u64;
     for n in 0..steps {
         // t = n·h, not a running sum: no drift in the communication points.
@@ -119,12 +159,7 @@ pub fn run(fmus: &Fmus, spec: &Spec, sample: &Sample) -> Result<Metrics, String>
             let g = turbulence.get_reals(&wiring.gust_out)?;
             gust.copy_from_slice(&g);
         }
-        if let Some(g) = &s.gust {
-            let phase = (t - g.start) / g.length;
-            if (0.0..=1.0).contains(&phase) {
-                gust[g.axis] += 0.5 * g.amplitude * (1.0 - (std::f64::consts::TAU * phase).cos());
-            }
-        }
+        gust_at(spec, t, &mut gust);
         heli.set_reals(&wiring.gust_in, &gust)?;
         heli.do_step(t, s.step)?;
         if let Some(turbulence) = &turbulence {

@@ -71,7 +71,8 @@ pub struct Scenario {
 /// The whole spec.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Spec {
-    /// `monolith` (Helicopter.fmu, plus Turbulence.fmu for turbulence).
+    /// `monolith` (Helicopter.fmu) or `split` (HelicopterPlant.fmu and
+    /// HelicopterController.fmu); plus Turbulence.fmu for turbulence.
     pub system: String,
     pub runs: u64,
     pub master_seed: u64,
@@ -204,7 +205,7 @@ impl Spec {
     pub fn parse(text: &str) -> Result<Spec, String> {
         let root: Table = text.parse().map_err(|e: toml::de::Error| format!("spec: not valid TOML: {e}"))?;
         only_keys(&root, "", &["system", "runs", "master_seed", "scenario", "scales", "seeds"])?;
-        let system = text_or(&root, "system", "monolith", &["monolith"])?;
+        let system = text_or(&root, "system", "monolith", &["monolith", "split"])?;
         let runs = match root.get("runs") {
             Some(Value::Integer(n)) if *n > 0 => *n as u64,
             Some(Value::Integer(n)) => return Err(bad("runs", format!("{n}: a campaign needs at least one run"))),
@@ -238,6 +239,13 @@ impl Spec {
                     scales.push((k, d));
                 }
             }
+        }
+        if system == "split" && (scenario.controller != "digital" || scenario.control_delay != 1) {
+            return Err(bad(
+                "system",
+                "the split system's HelicopterController.fmu is digital with one sample of delay: \
+                 set scenario.controller = \"digital\" and scenario.control_delay = 1",
+            ));
         }
         Ok(Spec {
             system,

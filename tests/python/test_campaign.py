@@ -91,7 +91,7 @@ def test_dask_with_a_worker_killed_mid_chunk_gives_the_same_table(fmu_dir, tmp_p
     spec = SMALL.replace("stop_time = 4.0", "stop_time = 60.0")
     campaign(fmu_dir, spec, tmp_path / "local", "--jobs", "2")
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
         env = dict(os.environ, HELI_PYTHON=sys.executable)
         out = tmp_path / "dask"
         (tmp_path / "dask.toml").write_text(spec)
@@ -149,3 +149,24 @@ u_ref = 10.0
     window = t >= 2.0 - 1e-9
     rms = np.sqrt(np.mean((result["u"][window] - 10.0) ** 2))
     assert float(row["rms_error_u"]) == pytest.approx(rms, rel=1e-9)
+
+
+def test_the_split_system_flies_like_the_monolith(fmu_dir, tmp_path):
+    """HelicopterPlant + HelicopterController (+ Turbulence) under the campaign's
+    Jacobi master against Helicopter.fmu (digital, one sample of delay): with the
+    same scales, noise and turbulence the states agree at every step (README,
+    "Use it in your co-simulation"), so the tables agree."""
+    campaign(fmu_dir, SMALL, tmp_path / "monolith", "--jobs", "2")
+    campaign(fmu_dir, 'system = "split"\n' + SMALL, tmp_path / "split", "--jobs", "2")
+    monolith = (tmp_path / "monolith" / "runs.csv").read_text().splitlines()
+    split = (tmp_path / "split" / "runs.csv").read_text().splitlines()
+    assert len(split) == len(monolith) == 25
+    header = monolith[0].split(",")
+    for a, b in zip(monolith[1:], split[1:]):
+        ra, rb = dict(zip(header, a.split(","))), dict(zip(header, b.split(",")))
+        assert rb["status"] == "ok", rb["error"]
+        for name in header:
+            if name in ("status", "error") or not ra[name]:
+                assert ra[name] == rb[name], name
+            else:
+                assert float(rb[name]) == pytest.approx(float(ra[name]), rel=1e-9, abs=1e-12), name
