@@ -35,22 +35,25 @@ def with_runs(n):
 
 
 def ours(runs, *extra):
-    """(seconds of the runs as heli-fmu reports them, peak RSS in MiB of the whole command)."""
+    """(seconds of the runs as heli-fmu reports them, peak RSS in MiB of the whole
+    command, its CPU seconds user + system)."""
     with tempfile.TemporaryDirectory() as tmp:
         spec = pathlib.Path(tmp) / "spec.toml"
         spec.write_text(with_runs(runs))
-        done = subprocess.run(["/usr/bin/time", "-f", "PEAK_KB %M", str(EXE), "campaign", str(spec),
+        done = subprocess.run(["/usr/bin/time", "-f", "PEAK_KB %M CPU %U %S", str(EXE), "campaign", str(spec),
                                "--fmu-dir", str(FMU_DIR), "--out", tmp + "/out", *extra],
                               capture_output=True, text=True, env=dict(os.environ, HELI_PYTHON=sys.executable))
         if done.returncode != 0:
             raise RuntimeError(done.stderr)
         seconds = float(re.search(r"runs in ([0-9.]+) s", done.stdout).group(1))
-        peak = int(re.search(r"PEAK_KB (\d+)", done.stderr).group(1)) / 1024
-        return seconds, peak
+        m = re.search(r"PEAK_KB (\d+) CPU ([0-9.]+) ([0-9.]+)", done.stderr)
+        return seconds, int(m.group(1)) / 1024, float(m.group(2)) + float(m.group(3))
 
 
 def fmpy_run(index):
     """One run the fmpy way (the gust recorded from Turbulence.fmu, replayed into Helicopter.fmu)."""
+    import contextlib
+    import io
     from fmpy import simulate_fmu
     rng = np.random.default_rng(index)
     turbulence = simulate_fmu(str(FMU_DIR / "Turbulence.fmu"), stop_time=20.0, step_size=0.01,
@@ -59,9 +62,10 @@ def fmpy_run(index):
     start = {f"scale_{n}": float(rng.uniform(0.8, 1.2)) for n in NAMES}
     start.update({"controller_type": 2, "weights": 2, "sample_period": 0.01, "control_delay": 1,
                   "u_ref": 10.0, "noise_seed": index + 1})
-    result = simulate_fmu(str(FMU_DIR / "Helicopter.fmu"), stop_time=20.0, step_size=0.01, output_interval=0.01,
-                          start_values=start, input=turbulence,
-                          output=["u", "delta_lat", "delta_lon", "delta_ped", "delta_col"])
+    with contextlib.redirect_stdout(io.StringIO()):  # fmpy names every input the signal lacks
+        result = simulate_fmu(str(FMU_DIR / "Helicopter.fmu"), stop_time=20.0, step_size=0.01,
+                              output_interval=0.01, start_values=start, input=turbulence,
+                              output=["u", "delta_lat", "delta_lon", "delta_ped", "delta_col"])
     return float(np.abs(result["delta_lon"]).max())
 
 
@@ -81,23 +85,29 @@ def main():
     parser.add_argument("--fmpy-runs", type=int, default=40)
     parser.add_argument("--runs", type=int, default=2000)
     args = parser.parse_args()
-    print(f"## campaign throughput, {os.cpu_count()} cores, {args.runs} runs for (b)-(d), "
+    print(f"## campaign throughput, {os.cpu_count()} cores, load average {os.getloadavg()}, {args.runs} runs for (b)-(d), "
           f"{args.fmpy_runs} for (a)")
     a = args.fmpy_runs / fmpy_dask(args.fmpy_runs)
     print(f"(a) fmpy + dask.bag, 2 processes: {a:.1f} runs/s")
-    b = args.runs / ours(args.runs, "--jobs", "1")[0]
-    print(f"(b) heli-fmu campaign --jobs 1:    {b:.1f} runs/s  ({b / a:.1f}x (a))")
-    c = args.runs / ours(args.runs, "--jobs", "2")[0]
-    print(f"(c) heli-fmu campaign --jobs 2:    {c:.1f} runs/s  ({c / b:.2f}x (b))")
+    seconds, _, cpu = ours(args.runs, "--jobs", "1")
+    b = args.runs / seconds
+    print(f"(b) heli-fmu campaign --jobs 1:    {b:.1f} runs/s  ({b / a:.1f}x (a)); "
+          f"{args.runs / cpu:.1f} runs per CPU second")
+    seconds, _, cpu = ours(args.runs, "--jobs", "2")
+    c = args.runs / seconds
+    print(f"(c) heli-fmu campaign --jobs 2:    {c:.1f} runs/s  ({c / b:.2f}x (b)); "
+          f"{args.runs / cpu:.1f} runs per CPU second")
     from distributed import LocalCluster
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
         ours(40, "--scheduler", cluster.scheduler_address, "--chunk", "20")  # warm the workers
         d = args.runs / ours(args.runs, "--scheduler", cluster.scheduler_address, "--chunk", "100")[0]
     print(f"(d) heli-fmu campaign, dask 2 workers: {d:.1f} runs/s  ({d / c:.2f}x (c))")
+    print(f"load average after the runs: {os.getloadavg()}")
     print("## cost against the number of runs (--jobs 2)")
     for e in range(2, args.max_exp + 1):
-        seconds, peak = ours(10 ** e, "--jobs", "2")
-        print(f"10^{e} runs: {seconds:.2f} s ({10 ** e / seconds:.0f} runs/s), peak RSS {peak:.0f} MiB")
+        seconds, peak, cpu = ours(10 ** e, "--jobs", "2")
+        print(f"10^{e} runs: {seconds:.2f} s ({10 ** e / seconds:.0f} runs/s), {cpu:.1f} CPU s, "
+              f"peak RSS {peak:.0f} MiB, load average {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":

@@ -90,7 +90,9 @@ fn chunk_command() -> Command {
 }
 
 fn jobs(m: &ArgMatches) -> usize {
-    m.get_one::<u64>("jobs").map(|&n| n as usize).unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+    m.get_one::<u64>("jobs")
+        .map(|&n| n as usize)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
 }
 
 /// Parses the arguments and runs the command. Clap's own errors (an unknown
@@ -135,10 +137,9 @@ fn run_campaign(m: &ArgMatches) -> Result<(), String> {
     let spec_path = m.get_one::<PathBuf>("spec").expect("required");
     let (spec, text) = campaign::read_spec(spec_path)?;
     let executor = match m.get_one::<String>("scheduler") {
-        Some(address) => Executor::Dask {
-            scheduler: address.clone(),
-            chunk: m.get_one::<u64>("chunk").copied().unwrap_or(50),
-        },
+        Some(address) => {
+            Executor::Dask { scheduler: address.clone(), chunk: m.get_one::<u64>("chunk").copied().unwrap_or(50) }
+        }
         None => Executor::Local { jobs: jobs(m) },
     };
     let fmu_dir = match m.get_one::<PathBuf>("fmu-dir") {

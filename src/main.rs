@@ -83,13 +83,13 @@ pub(crate) fn package() -> Result<Vec<PathBuf>, String> {
 }
 
 pub(crate) fn run_main_job() -> Result<(), String> {
-    println!("[1/2] packaging the FMUs");
+    println!("[1/3] packaging the FMUs");
     let fmus = package()?;
     for fmu in &fmus {
         println!("      {}", fmu.display());
     }
     let fmu_dir = fmus[0].parent().ok_or("the FMU has no folder")?;
-    println!("[2/2] running the paper's scenarios through the FMU's C API, then the co-simulated system");
+    println!("[2/3] running the paper's scenarios through the FMU's C API, then the co-simulated system");
     let out_dir = target_dir()?.join("paper");
     main_job::run(fmu_dir, Path::new(&out_dir))?;
     campaign_report(fmu_dir, &out_dir)

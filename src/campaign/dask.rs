@@ -76,7 +76,9 @@ pub fn run(
     rows.sort_by_key(|(index, _)| *index);
     for (expected, (index, _)) in rows.iter().enumerate() {
         if *index != expected as u64 {
-            return Err(format!("the cluster returned run {index} where run {expected} was expected (lost or duplicated rows)"));
+            return Err(format!(
+                "the cluster returned run {index} where run {expected} was expected (lost or duplicated rows)"
+            ));
         }
     }
     if rows.len() as u64 != spec.runs {

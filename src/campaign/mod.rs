@@ -80,8 +80,9 @@ pub fn run_rows(fmus: &Fmus, spec: &Spec, first: u64, count: u64, jobs: usize, p
                         break;
                     }
                     let sample = runner::sample(spec, index);
-                    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| runner::run(fmus, spec, &sample)))
-                        .unwrap_or_else(|_| Err("the run panicked".to_string()));
+                    let result =
+                        std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| runner::run(fmus, spec, &sample)))
+                            .unwrap_or_else(|_| Err("the run panicked".to_string()));
                     mine.push((index, table::row(&sample, &result)));
                     progress.advance(1);
                 }
@@ -105,7 +106,13 @@ pub struct Outputs {
 
 /// Runs the whole campaign of `spec` and writes `runs.csv`, `summary.md` and
 /// the figures into `out_dir`.
-pub fn run(spec: &Spec, spec_text: &str, fmu_dir: &Path, out_dir: &Path, executor: &Executor) -> Result<Outputs, String> {
+pub fn run(
+    spec: &Spec,
+    spec_text: &str,
+    fmu_dir: &Path,
+    out_dir: &Path,
+    executor: &Executor,
+) -> Result<Outputs, String> {
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let started = std::time::Instant::now();
     let progress = Progress::new(spec.runs);
@@ -124,8 +131,9 @@ pub fn run(spec: &Spec, spec_text: &str, fmu_dir: &Path, out_dir: &Path, executo
     let seconds = started.elapsed().as_secs_f64();
     let mut csv_text = table::header(spec);
     csv_text.push('\n');
-    for row in &rows {
-        csv_text.push_str(row);
+    // Consumed row by row: the rows and the text are not both held in full.
+    for row in rows {
+        csv_text.push_str(&row);
         csv_text.push('\n');
     }
     let csv = out_dir.join("runs.csv");

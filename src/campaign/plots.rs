@@ -110,7 +110,13 @@ fn draw_influence(table: &Table, path: &Path) -> Result<(), String> {
                 .y_label_area_size(60)
                 .build_cartesian_2d(x0..x1, y0..y1)
                 .map_err(&e)?;
-            chart.configure_mesh().x_desc(derivative.as_str()).y_desc(*metric).label_style((FAMILY, 14)).draw().map_err(&e)?;
+            chart
+                .configure_mesh()
+                .x_desc(derivative.as_str())
+                .y_desc(*metric)
+                .label_style((FAMILY, 14))
+                .draw()
+                .map_err(&e)?;
             chart.draw_series(stable_points.iter().map(|&p| Circle::new(p, 2, BLUE.mix(0.5).filled()))).map_err(&e)?;
             // Unstable runs have no metric: marked at the bottom, in the other colour.
             chart

@@ -18,7 +18,12 @@ impl Progress {
     /// A bar for `total` runs, drawn if stderr is a terminal.
     pub fn new(total: u64) -> Self {
         let on = std::io::stderr().is_terminal();
-        Progress { total, done: AtomicU64::new(0), started: Instant::now(), last: on.then(|| Mutex::new(Instant::now())) }
+        Progress {
+            total,
+            done: AtomicU64::new(0),
+            started: Instant::now(),
+            last: on.then(|| Mutex::new(Instant::now())),
+        }
     }
 
     /// Counts without drawing.

@@ -11,9 +11,15 @@ use toml::{Table, Value};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Distribution {
     Fixed(f64),
-    Uniform { low: f64, high: f64 },
+    Uniform {
+        low: f64,
+        high: f64,
+    },
     /// Drawn values below 0 are clipped to 0 (a scale is >= 0).
-    Normal { mean: f64, sigma: f64 },
+    Normal {
+        mean: f64,
+        sigma: f64,
+    },
 }
 
 /// Where a seed comes from: the same for every run, or drawn per run.
@@ -105,7 +111,9 @@ fn text(table: &Table, key: &str, path: &str, default: &str, allowed: &[&str]) -
     let value = match table.get(key) {
         None => default.to_string(),
         Some(Value::String(s)) => s.clone(),
-        Some(other) => return Err(bad(&format!("{path}{key}"), format!("expected a string, got {}", other.type_str()))),
+        Some(other) => {
+            return Err(bad(&format!("{path}{key}"), format!("expected a string, got {}", other.type_str())))
+        }
     };
     if !allowed.contains(&value.as_str()) {
         return Err(bad(&format!("{path}{key}"), format!("'{value}' is not one of {}", allowed.join(", "))));
@@ -151,7 +159,9 @@ fn seed(table: Option<&Table>, key: &str) -> Result<Seed, String> {
 
 /// `{ uniform = [low, high] }`, `{ normal = [mean, sigma] }` or `{ fixed = x }`.
 fn distribution(value: &Value, key: &str) -> Result<Distribution, String> {
-    let table = value.as_table().ok_or_else(|| bad(key, "expected { uniform = [lo, hi] }, { normal = [mean, sigma] } or { fixed = x }"))?;
+    let table = value
+        .as_table()
+        .ok_or_else(|| bad(key, "expected { uniform = [lo, hi] }, { normal = [mean, sigma] } or { fixed = x }"))?;
     if table.len() != 1 {
         return Err(bad(key, "give exactly one of uniform, normal, fixed"));
     }
@@ -159,7 +169,10 @@ fn distribution(value: &Value, key: &str) -> Result<Distribution, String> {
     let pair = |v: &Value| -> Result<(f64, f64), String> {
         let items = v.as_array().filter(|a| a.len() == 2).ok_or_else(|| bad(key, format!("{kind} takes [a, b]")))?;
         let get = |i: usize| {
-            items[i].as_float().or_else(|| items[i].as_integer().map(|n| n as f64)).ok_or_else(|| bad(key, "not a number"))
+            items[i]
+                .as_float()
+                .or_else(|| items[i].as_integer().map(|n| n as f64))
+                .ok_or_else(|| bad(key, "not a number"))
         };
         Ok((get(0)?, get(1)?))
     };
@@ -375,7 +388,10 @@ mod tests {
         let spec = Spec::parse(GOOD).unwrap();
         assert_eq!(spec.scales.len(), 44);
         let xu = scales::index_of("Xu").unwrap();
-        assert_eq!(spec.scales.iter().find(|(k, _)| *k == xu).unwrap().1, Distribution::Normal { mean: 1.0, sigma: 0.1 });
+        assert_eq!(
+            spec.scales.iter().find(|(k, _)| *k == xu).unwrap().1,
+            Distribution::Normal { mean: 1.0, sigma: 0.1 }
+        );
         assert_eq!(spec.scenario.commands, vec![("u_ref".to_string(), 10.0)]);
     }
 

@@ -94,7 +94,8 @@ fn ranks(values: &[f64]) -> Vec<f64> {
 
 /// Pearson correlation of the pairs where both are finite; NaN if undefined.
 pub fn pearson(x: &[f64], y: &[f64]) -> f64 {
-    let pairs: Vec<(f64, f64)> = x.iter().zip(y).filter(|(a, b)| a.is_finite() && b.is_finite()).map(|(a, b)| (*a, *b)).collect();
+    let pairs: Vec<(f64, f64)> =
+        x.iter().zip(y).filter(|(a, b)| a.is_finite() && b.is_finite()).map(|(a, b)| (*a, *b)).collect();
     let n = pairs.len() as f64;
     if pairs.len() < 3 {
         return f64::NAN;
@@ -190,7 +191,12 @@ pub fn markdown(table: &Table, title: &str) -> String {
         ("saturates after the transient (stable runs)", saturated, stable_runs),
     ] {
         let (lo, hi) = wilson(k, of);
-        md.push_str(&format!("| {what} | {k} / {of} | {} | [{}, {}] |\n", cell(k as f64 / of.max(1) as f64), cell(lo), cell(hi)));
+        md.push_str(&format!(
+            "| {what} | {k} / {of} | {} | [{}, {}] |\n",
+            cell(k as f64 / of.max(1) as f64),
+            cell(lo),
+            cell(hi)
+        ));
     }
     md.push_str("\nPercentiles over the stable runs:\n\n| metric | 5 % | 50 % | 95 % | max |\n|---|---|---|---|---|\n");
     for (name, column) in table.names.iter().zip(&table.columns) {

@@ -170,3 +170,14 @@ def test_the_split_system_flies_like_the_monolith(fmu_dir, tmp_path):
                 assert ra[name] == rb[name], name
             else:
                 assert float(rb[name]) == pytest.approx(float(ra[name]), rel=1e-9, abs=1e-12), name
+
+
+def test_a_failing_run_is_a_row_with_its_error(fmu_dir, tmp_path):
+    """tauf scaled to 0 is refused when the plant is built (the physical rows
+    divide by it): every run fails, and every run is still a row."""
+    spec = "runs = 3\nmaster_seed = 2\n[scenario]\nstop_time = 1.0\ntransient = 0.5\n[scales]\ntauf = { fixed = 0 }\n"
+    campaign(fmu_dir, spec, tmp_path / "failing", "--jobs", "2")
+    lines = (tmp_path / "failing" / "runs.csv").read_text().splitlines()
+    assert [l.split(",")[:2] for l in lines[1:]] == [[str(k), "error"] for k in range(3)]
+    assert all("scale_tauf = 0" in l for l in lines[1:]), lines[1]
+    assert "3 failed" in (tmp_path / "failing" / "summary.md").read_text()
