@@ -9,6 +9,8 @@ derivative) for
   (b) heli-fmu campaign --jobs 1;  (c) --jobs 2;
   (d) heli-fmu campaign --scheduler on a 2-worker LocalCluster;
 then how the cost grows from 10^2 to 10^N runs (time, peak RSS), --jobs 2.
+(a') and the "runs per CPU second" of (b), (c) compare the CPU each run costs,
+which a busy machine disturbs less than the wall clock.
 
   .venv/bin/python benches/campaign_throughput.py [--max-exp 5] [--fmpy-runs 40]
 """
@@ -89,6 +91,10 @@ def main():
           f"{args.fmpy_runs} for (a)")
     a = args.fmpy_runs / fmpy_dask(args.fmpy_runs)
     print(f"(a) fmpy + dask.bag, 2 processes: {a:.1f} runs/s")
+    cpu0 = time.process_time()
+    for index in range(5):
+        fmpy_run(index)
+    print(f"(a') fmpy alone, one process: {5 / (time.process_time() - cpu0):.2f} runs per CPU second")
     seconds, _, cpu = ours(args.runs, "--jobs", "1")
     b = args.runs / seconds
     print(f"(b) heli-fmu campaign --jobs 1:    {b:.1f} runs/s  ({b / a:.1f}x (a)); "
