@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="2.0" modelName="Helicopter" guid="{c86c5461-c2e7-20cf-e288-fe5810daeef5}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  fmiVersion="2.0" modelName="Helicopter" guid="{5b4ba569-45a7-fcd3-0988-bca8da077d83}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange
     modelIdentifier="Helicopter" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation
@@ -43,6 +43,9 @@
       <BaseUnit m="-1" s="1" rad="1" factor="3.280839895013123"/>
     </Unit>
     <Unit name="rad/rad">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1">
       <BaseUnit/>
     </Unit>
   </UnitDefinitions>
@@ -327,355 +330,355 @@
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="scale_tauf" valueReference="59" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s tauf (Main-rotor flapping time constant (s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 61 -->
     <ScalarVariable name="scale_taus" valueReference="60" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s taus (Stabilizer-bar time constant (s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="scale_Xu" valueReference="61" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Xu (Speed damping in x (1/s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="scale_Xa" valueReference="62" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Xa (Rotor force derivative in x (ft/s^2/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="scale_Xr" valueReference="63" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Xr (Trim-velocity coupling of r into u&apos; (ft/s/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="scale_Yv" valueReference="64" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Yv (Speed damping in y (1/s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="scale_Yb" valueReference="65" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Yb (Rotor force derivative in y (ft/s^2/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="scale_Yr" valueReference="66" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Yr (Trim-velocity coupling of r into v&apos; (ft/s/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="scale_Lu" valueReference="67" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Lu (Roll moment from u (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="scale_Lv" valueReference="68" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Lv (Roll moment from v (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="scale_Lw" valueReference="69" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Lw (Roll moment from w (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="scale_Lb" valueReference="70" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Lb (Flapping spring derivative, roll (1/s^2)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="scale_Mu" valueReference="71" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Mu (Pitch moment from u (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="scale_Mv" valueReference="72" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Mv (Pitch moment from v (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="scale_Mw" valueReference="73" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Mw (Pitch moment from w (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="scale_Ma" valueReference="74" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Ma (Flapping spring derivative, pitch (1/s^2)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="scale_Ba" valueReference="75" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Ba (Rotor cross coupling of a into b) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="scale_Bd" valueReference="76" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Bd (Stabilizer-bar input to lateral flapping) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="scale_Ab" valueReference="77" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Ab (Rotor cross coupling of b into a) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="scale_Ac" valueReference="78" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Ac (Stabilizer-bar input to longitudinal flapping) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="scale_Zb" valueReference="79" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Zb (Rotor force derivative in z from b (ft/s^2/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="scale_Za" valueReference="80" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Za (Rotor force derivative in z from a (ft/s^2/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="scale_Zw" valueReference="81" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Zw (Heave damping (1/s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="scale_Zr" valueReference="82" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Zr (Heave from yaw rate (ft/s/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="scale_Zp" valueReference="83" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Zp (Trim-velocity coupling of p into w&apos; (ft/s/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="scale_Zq" valueReference="84" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Zq (Trim-velocity coupling of q into w&apos; (ft/s/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="scale_Np" valueReference="85" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Np (Yaw moment from roll rate (1/s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 87 -->
     <ScalarVariable name="scale_Nv" valueReference="86" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Nv (Yaw moment from v (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 88 -->
     <ScalarVariable name="scale_Nw" valueReference="87" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Nw (Yaw moment from w (rad/s/ft)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 89 -->
     <ScalarVariable name="scale_Nr" valueReference="88" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Nr (Yaw damping (1/s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 90 -->
     <ScalarVariable name="scale_Nrfb" valueReference="89" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Nrfb (Yaw moment from the gyro filter state (1/s^2)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 91 -->
     <ScalarVariable name="scale_Kr" valueReference="90" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Kr (Gyro filter gain) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 92 -->
     <ScalarVariable name="scale_Krfb" valueReference="91" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Krfb (Gyro filter pole (1/s)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="scale_Blat" valueReference="92" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Blat (Lateral cyclic to lateral flapping) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="scale_Blon" valueReference="93" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Blon (Longitudinal cyclic to lateral flapping) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 95 -->
     <ScalarVariable name="scale_Alat" valueReference="94" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Alat (Lateral cyclic to longitudinal flapping) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 96 -->
     <ScalarVariable name="scale_Alon" valueReference="95" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Alon (Longitudinal cyclic to longitudinal flapping) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 97 -->
     <ScalarVariable name="scale_Zcol" valueReference="96" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Zcol (Collective to heave (ft/s^2/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 98 -->
     <ScalarVariable name="scale_Mcol" valueReference="97" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Mcol (Collective to pitch moment (1/s^2)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 99 -->
     <ScalarVariable name="scale_Ncol" valueReference="98" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Ncol (Collective to yaw moment (1/s^2)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 100 -->
     <ScalarVariable name="scale_Nped" valueReference="99" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Nped (Pedal to yaw moment (1/s^2)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 101 -->
     <ScalarVariable name="scale_Dlat" valueReference="100" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Dlat (Lateral cyclic to lateral stabilizer bar) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 102 -->
     <ScalarVariable name="scale_Clon" valueReference="101" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Clon (Longitudinal cyclic to longitudinal stabilizer bar) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 103 -->
     <ScalarVariable name="scale_Yped" valueReference="102" description="Uncertainty scale of the flown plant: multiplies Table 3&apos;s Yped (Pedal to side force (ft/s^2/rad)) before eq. (11) builds A and B (1 = the paper&apos;s value; the controller&apos;s design does not see it)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 104 -->
     <ScalarVariable name="design_scale_tauf" valueReference="103" description="Uncertainty scale of the design model: multiplies Table 3&apos;s tauf (Main-rotor flapping time constant (s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 105 -->
     <ScalarVariable name="design_scale_taus" valueReference="104" description="Uncertainty scale of the design model: multiplies Table 3&apos;s taus (Stabilizer-bar time constant (s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 106 -->
     <ScalarVariable name="design_scale_Xu" valueReference="105" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Xu (Speed damping in x (1/s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 107 -->
     <ScalarVariable name="design_scale_Xa" valueReference="106" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Xa (Rotor force derivative in x (ft/s^2/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 108 -->
     <ScalarVariable name="design_scale_Xr" valueReference="107" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Xr (Trim-velocity coupling of r into u&apos; (ft/s/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 109 -->
     <ScalarVariable name="design_scale_Yv" valueReference="108" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Yv (Speed damping in y (1/s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 110 -->
     <ScalarVariable name="design_scale_Yb" valueReference="109" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Yb (Rotor force derivative in y (ft/s^2/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 111 -->
     <ScalarVariable name="design_scale_Yr" valueReference="110" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Yr (Trim-velocity coupling of r into v&apos; (ft/s/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 112 -->
     <ScalarVariable name="design_scale_Lu" valueReference="111" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Lu (Roll moment from u (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 113 -->
     <ScalarVariable name="design_scale_Lv" valueReference="112" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Lv (Roll moment from v (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 114 -->
     <ScalarVariable name="design_scale_Lw" valueReference="113" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Lw (Roll moment from w (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 115 -->
     <ScalarVariable name="design_scale_Lb" valueReference="114" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Lb (Flapping spring derivative, roll (1/s^2)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 116 -->
     <ScalarVariable name="design_scale_Mu" valueReference="115" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Mu (Pitch moment from u (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="design_scale_Mv" valueReference="116" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Mv (Pitch moment from v (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 118 -->
     <ScalarVariable name="design_scale_Mw" valueReference="117" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Mw (Pitch moment from w (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="design_scale_Ma" valueReference="118" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Ma (Flapping spring derivative, pitch (1/s^2)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="design_scale_Ba" valueReference="119" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Ba (Rotor cross coupling of a into b) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="design_scale_Bd" valueReference="120" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Bd (Stabilizer-bar input to lateral flapping) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="design_scale_Ab" valueReference="121" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Ab (Rotor cross coupling of b into a) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="design_scale_Ac" valueReference="122" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Ac (Stabilizer-bar input to longitudinal flapping) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="design_scale_Zb" valueReference="123" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Zb (Rotor force derivative in z from b (ft/s^2/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 125 -->
     <ScalarVariable name="design_scale_Za" valueReference="124" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Za (Rotor force derivative in z from a (ft/s^2/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 126 -->
     <ScalarVariable name="design_scale_Zw" valueReference="125" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Zw (Heave damping (1/s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 127 -->
     <ScalarVariable name="design_scale_Zr" valueReference="126" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Zr (Heave from yaw rate (ft/s/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 128 -->
     <ScalarVariable name="design_scale_Zp" valueReference="127" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Zp (Trim-velocity coupling of p into w&apos; (ft/s/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 129 -->
     <ScalarVariable name="design_scale_Zq" valueReference="128" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Zq (Trim-velocity coupling of q into w&apos; (ft/s/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 130 -->
     <ScalarVariable name="design_scale_Np" valueReference="129" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Np (Yaw moment from roll rate (1/s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 131 -->
     <ScalarVariable name="design_scale_Nv" valueReference="130" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Nv (Yaw moment from v (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 132 -->
     <ScalarVariable name="design_scale_Nw" valueReference="131" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Nw (Yaw moment from w (rad/s/ft)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 133 -->
     <ScalarVariable name="design_scale_Nr" valueReference="132" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Nr (Yaw damping (1/s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 134 -->
     <ScalarVariable name="design_scale_Nrfb" valueReference="133" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Nrfb (Yaw moment from the gyro filter state (1/s^2)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 135 -->
     <ScalarVariable name="design_scale_Kr" valueReference="134" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Kr (Gyro filter gain) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 136 -->
     <ScalarVariable name="design_scale_Krfb" valueReference="135" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Krfb (Gyro filter pole (1/s)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 137 -->
     <ScalarVariable name="design_scale_Blat" valueReference="136" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Blat (Lateral cyclic to lateral flapping) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 138 -->
     <ScalarVariable name="design_scale_Blon" valueReference="137" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Blon (Longitudinal cyclic to lateral flapping) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 139 -->
     <ScalarVariable name="design_scale_Alat" valueReference="138" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Alat (Lateral cyclic to longitudinal flapping) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 140 -->
     <ScalarVariable name="design_scale_Alon" valueReference="139" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Alon (Longitudinal cyclic to longitudinal flapping) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 141 -->
     <ScalarVariable name="design_scale_Zcol" valueReference="140" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Zcol (Collective to heave (ft/s^2/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 142 -->
     <ScalarVariable name="design_scale_Mcol" valueReference="141" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Mcol (Collective to pitch moment (1/s^2)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 143 -->
     <ScalarVariable name="design_scale_Ncol" valueReference="142" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Ncol (Collective to yaw moment (1/s^2)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 144 -->
     <ScalarVariable name="design_scale_Nped" valueReference="143" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Nped (Pedal to yaw moment (1/s^2)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 145 -->
     <ScalarVariable name="design_scale_Dlat" valueReference="144" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Dlat (Lateral cyclic to lateral stabilizer bar) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 146 -->
     <ScalarVariable name="design_scale_Clon" valueReference="145" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Clon (Longitudinal cyclic to longitudinal stabilizer bar) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 147 -->
     <ScalarVariable name="design_scale_Yped" valueReference="146" description="Uncertainty scale of the design model: multiplies Table 3&apos;s Yped (Pedal to side force (ft/s^2/rad)) in the plant the LQR gains and the feedforward are computed from (1 = the paper&apos;s value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1.0"/>
+      <Real unit="1" min="0.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 148 -->
     <ScalarVariable name="u_ref" valueReference="147" description="Commanded forward velocity u" causality="input" variability="continuous">

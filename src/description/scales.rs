@@ -24,6 +24,7 @@ fn scaled() -> impl Iterator<Item = (usize, &'static str, &'static str)> {
 pub fn plant_scales(t: &mut Table) {
     for (k, name, what) in scaled() {
         t.parameter(format!("scale_{name}"), ValueType::Real, Start::Real(1.0), Binding::Scale(k))
+            .with_unit("1")
             .with_min(0.0)
             .with_description(format!(
                 "Uncertainty scale of the flown plant: multiplies Table 3's {name} ({what}) before eq. (11) builds \
@@ -37,6 +38,7 @@ pub fn plant_scales(t: &mut Table) {
 pub fn design_scales(t: &mut Table) {
     for (k, name, what) in scaled() {
         t.parameter(format!("design_scale_{name}"), ValueType::Real, Start::Real(1.0), Binding::DesignScale(k))
+            .with_unit("1")
             .with_min(0.0)
             .with_description(format!(
                 "Uncertainty scale of the design model: multiplies Table 3's {name} ({what}) in the plant the LQR \

@@ -258,7 +258,7 @@ pub struct Unit {
 const DEGREES_PER_RADIAN: f64 = 57.29577951308232;
 
 /// Every unit a variable may use.
-pub static UNITS: [Unit; 13] = [
+pub static UNITS: [Unit; 14] = [
     Unit { name: "ft/s", m: 1, s: -1, rad: 0, factor: 0.3048, display_unit: None },
     Unit { name: "ft", m: 1, s: 0, rad: 0, factor: 0.3048, display_unit: None },
     Unit { name: "ft/s2", m: 1, s: -2, rad: 0, factor: 0.3048, display_unit: None },
@@ -275,6 +275,8 @@ pub static UNITS: [Unit; 13] = [
     // LQR gains: rad of control per unit of state.
     Unit { name: "rad.s/ft", m: -1, s: 1, rad: 1, factor: 1.0 / 0.3048, display_unit: None },
     Unit { name: "rad/rad", m: 0, s: 0, rad: 0, factor: 1.0, display_unit: None },
+    // Dimensionless factors: the uncertainty scales (issue 18).
+    Unit { name: "1", m: 0, s: 0, rad: 0, factor: 1.0, display_unit: None },
 ];
 
 /// The unit of a gain from a signal in `unit` to a control in rad: rad/`unit`.
