@@ -275,7 +275,8 @@ pub fn report_section(table: &Table, seconds: f64, jobs: usize) -> String {
          on {jobs} threads. Table: [`campaign/runs.csv`](campaign/runs.csv).\n\n\
          **Result.** The design lost stability in {unstable} of {ok} runs (95 % interval [{:.3}, {:.3}]) and \
          saturated an actuator after the transient in {saturated} of the {} stable runs ([{:.3}, {:.3}]). \
-         The derivatives that matter most (z > {SIGNIFICANT_Z}, most significant first): {}.\n{body}\n\
+         The derivatives that matter most (z > {SIGNIFICANT_Z}, the five most significant first; with many \
+         scales, z > {SIGNIFICANT_Z} also happens about once in 370 tests by chance): {}.\n{body}\n\
          ![Histograms of the key metrics](campaign/histograms.png)\n\n\
          ![Key metrics against the most influential derivatives](campaign/influence.png)\n",
         table.rows(),
