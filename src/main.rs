@@ -1,16 +1,21 @@
-//! `heli-fmu`: the project's command line.
+//! `heli-fmu`, the command line (declared with clap in `cli.rs`):
 //!
 //! - no arguments: the main job — package the FMUs, then run the paper's
-//!   scenarios through the packaged FMUs' C API into `target/paper/`;
+//!   scenarios through the packaged FMUs' C API into `target/paper/`, then the
+//!   uncertainty campaign;
 //! - `package [--platforms DIR]`: write every FMU into `target/fmu/`, with the
 //!   library of this build for the host platform, or with the three libraries
 //!   `DIR/linux64/libheli_fmu.so`, `DIR/win64/heli_fmu.dll` and
 //!   `DIR/darwin64/libheli_fmu.dylib` (what `scripts/release.sh` builds);
-//! - `analyze [--flight axial|forward] [--variant paper|physical] [--json]`:
+//! - `analyze [--flight axial|forward] [--variant paper|physical] [--json] …`:
 //!   eigenvalues, controllability, LQR gain;
+//! - `campaign SPEC.toml [--jobs N] [--scheduler tcp://HOST:PORT] [--out DIR]`:
+//!   a Monte-Carlo campaign under uncertain Table 3 derivatives (`src/campaign/`);
 //! - `run-fmus`, `state-save`, `state-resume`, `bench-dostep`: the
 //!   cross-platform checks ([`cli_platform`]).
 
+mod campaign;
+mod cli;
 #[path = "cli_analyze.rs"]
 mod cli_analyze;
 #[path = "cli_platform.rs"]
@@ -21,21 +26,8 @@ use std::path::{Path, PathBuf};
 
 use heli_fmu::package::Platform;
 
-const USAGE: &str = "usage: heli-fmu [package [--platforms DIR] | analyze [--flight axial|forward] [--variant paper|physical] [--json]]";
-
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    let result = match args.first().map(String::as_str) {
-        None => run_main_job(),
-        Some("package") => package_command(&args[1..]),
-        Some("analyze") => cli_analyze::run(&args[1..]),
-        Some("-h" | "--help" | "help") => {
-            println!("{USAGE}");
-            Ok(())
-        }
-        Some(other) => cli_platform::run(other, &args[1..])
-            .unwrap_or_else(|| Err(format!("unknown command \"{other}\"\n{USAGE} | {}", cli_platform::USAGE))),
-    };
+    let result = cli::dispatch();
     if let Err(message) = result {
         eprintln!("error: {message}");
         std::process::exit(1);
@@ -43,7 +35,7 @@ fn main() {
 }
 
 /// `target/`, found from this executable (`target/<profile>/heli-fmu`).
-fn target_dir() -> Result<PathBuf, String> {
+pub(crate) fn target_dir() -> Result<PathBuf, String> {
     let exe = std::env::current_exe().map_err(|e| format!("cannot locate this executable: {e}"))?;
     let profile_dir = exe.parent().ok_or("the executable has no parent directory")?;
     Ok(profile_dir.parent().unwrap_or(profile_dir).to_path_buf())
@@ -80,16 +72,20 @@ fn shared_library() -> Result<PathBuf, String> {
     })
 }
 
-/// `package [--platforms DIR]`.
-fn package_command(args: &[String]) -> Result<(), String> {
-    let binaries = match args {
-        [] => host_binary()?,
-        [flag, dir] if flag == "--platforms" => platform_binaries(Path::new(dir))?,
-        _ => return Err(format!("unexpected arguments {args:?}\n{USAGE}")),
+/// `package [--platforms DIR]`: the host library, or the three of a release in `DIR`.
+fn package_command(platforms: Option<&Path>) -> Result<(), String> {
+    let binaries = match platforms {
+        None => host_binary()?,
+        Some(dir) => platform_binaries(dir)?,
     };
     let fmus = package(&binaries)?;
     fmus.iter().for_each(|fmu| println!("wrote {}", fmu.display()));
     Ok(())
+}
+
+/// Every FMU with the host library (the main job's and a campaign's FMUs).
+fn package_host() -> Result<Vec<PathBuf>, String> {
+    package(&host_binary()?)
 }
 
 /// The library of this build, for the platform it was built for.
@@ -141,14 +137,34 @@ fn package(binaries: &[(Platform, PathBuf)]) -> Result<Vec<PathBuf>, String> {
     Ok(written)
 }
 
-fn run_main_job() -> Result<(), String> {
-    println!("[1/2] packaging the FMUs");
-    let fmus = package(&host_binary()?)?;
+pub(crate) fn run_main_job() -> Result<(), String> {
+    println!("[1/3] packaging the FMUs");
+    let fmus = package_host()?;
     for fmu in &fmus {
         println!("      {}", fmu.display());
     }
     let fmu_dir = fmus[0].parent().ok_or("the FMU has no folder")?;
-    println!("[2/2] running the paper's scenarios through the FMU's C API, then the co-simulated system");
+    println!("[2/3] running the paper's scenarios through the FMU's C API, then the co-simulated system");
     let out_dir = target_dir()?.join("paper");
-    main_job::run(fmu_dir, Path::new(&out_dir))
+    main_job::run(fmu_dir, Path::new(&out_dir))?;
+    campaign_report(fmu_dir, &out_dir)
+}
+
+/// The main job's uncertainty campaign (issue 18): `campaigns/bryson_20pct.toml`
+/// (1,000 runs, ±20 % on every derivative, Bryson digital design at 100 Hz)
+/// into `target/paper/campaign/`, and its summary appended to `REPORT.md`.
+fn campaign_report(fmu_dir: &Path, out_dir: &Path) -> Result<(), String> {
+    const SPEC: &str = include_str!("../campaigns/bryson_20pct.toml");
+    let spec = campaign::spec::Spec::parse(SPEC)?;
+    let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
+    println!("[3/3] the uncertainty campaign: campaigns/bryson_20pct.toml, {} runs on {jobs} threads", spec.runs);
+    let dir = out_dir.join("campaign");
+    let outputs = campaign::run(&spec, SPEC, fmu_dir, &dir, &campaign::Executor::Local { jobs })?;
+    println!("      {} runs in {:.2} s -> {}", outputs.runs, outputs.seconds, dir.display());
+    let csv = std::fs::read_to_string(&outputs.csv).map_err(|e| format!("{}: {e}", outputs.csv.display()))?;
+    let section = campaign::summary::report_section(&campaign::summary::Table::parse(&csv), outputs.seconds, jobs);
+    let report = out_dir.join("REPORT.md");
+    let mut text = std::fs::read_to_string(&report).map_err(|e| format!("{}: {e}", report.display()))?;
+    text.push_str(&section);
+    std::fs::write(&report, text).map_err(|e| format!("{}: {e}", report.display()))
 }

@@ -160,7 +160,8 @@ const READ_FAILURES: &[&str] = &["invalid parameter", "controller design failed"
 /// A parameter value inside its declared range that its documented constraint excludes.
 const CONSTRAINT_FAILURES: &[&str] = &["must be"];
 /// Parameters whose description demands `> 0` beyond the declared `min`/`max`.
-const POSITIVE: &[&str] = &["R[", "sample_period", "delta_max[", "x_max[", "airspeed", "noise_period"];
+const POSITIVE: &[&str] =
+    &["R[", "sample_period", "delta_max[", "x_max[", "airspeed", "noise_period", "scale_tau", "design_scale_tau"];
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Family {
