@@ -64,7 +64,10 @@ pub fn try_eigenvalues(a: &SystemMatrix) -> Option<Vec<Eigenvalue>> {
         return None;
     }
     let mut balanced = *a;
-    nalgebra::linalg::balancing::balance_parlett_reinsch(&mut balanced);
+    // Ours, not nalgebra's `balance_parlett_reinsch`: that one never returns
+    // for some finite matrices with extreme entries (seen with uncertainty
+    // scales of 1e300 on Table 3's derivatives); this one caps its sweeps.
+    balance(&mut balanced);
     let schur = Schur::try_new(balanced, f64::EPSILON, MAX_DECOMPOSITION_ITERATIONS)?;
     let mut values: Vec<Eigenvalue> = schur.complex_eigenvalues().iter().copied().collect();
     if values.iter().any(|z| !z.re.is_finite() || !z.im.is_finite()) {
@@ -254,4 +257,54 @@ impl StabilityReport {
     pub fn controllability_rank(&self) -> usize {
         self.controllability.rank
     }
+}
+
+/// Parlett–Reinsch balancing by powers of two (no permutations): returns `t`
+/// with `m ← T⁻¹ m T`, `T = diag(t)`, so that row and column norms (off the
+/// diagonal) of each index are within a factor of 2. Exact: powers of two.
+/// Bounded: each accepted step lowers `Σ` row+column norms by ≥ 5 %, and a sweep
+/// cap stops pathological inputs.
+pub fn balance<const D: usize>(m: &mut SMatrix<f64, D, D>) -> [f64; D] {
+    let mut t = [1.0f64; D];
+    if m.iter().any(|x| !x.is_finite()) {
+        return t;
+    }
+    for _sweep in 0..200 {
+        let mut converged = true;
+        for i in 0..D {
+            let (mut column, mut row) = (0.0, 0.0);
+            for j in (0..D).filter(|&j| j != i) {
+                column += m[(j, i)].abs();
+                row += m[(i, j)].abs();
+            }
+            if column == 0.0 || row == 0.0 || !column.is_finite() || !row.is_finite() {
+                continue;
+            }
+            let (mut c, mut f) = (column, 1.0f64);
+            for _ in 0..1100 {
+                if c >= row / 2.0 {
+                    break;
+                }
+                c *= 4.0;
+                f *= 2.0;
+            }
+            for _ in 0..1100 {
+                if c < row * 2.0 {
+                    break;
+                }
+                c /= 4.0;
+                f /= 2.0;
+            }
+            if column * f + row / f < 0.95 * (column + row) {
+                converged = false;
+                t[i] *= f;
+                m.column_mut(i).scale_mut(f);
+                m.row_mut(i).scale_mut(1.0 / f);
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    t
 }

@@ -195,7 +195,11 @@ fn bad_scales_are_refused() {
     assert_eq!(fmu.set("scale_Xu", -0.5), Status::Error);
     assert_eq!(fmu.set("scale_Xu", f64::NAN), Status::Error);
     assert_eq!(fmu.set("scale_Xu", 0.0), Status::Ok, "a derivative may be scaled to zero");
-    // A time constant's scale of 0 is refused when the plant is built.
-    assert_eq!(fmu.set("scale_taus", 0.0), Status::Ok);
-    assert_eq!(fmu.initialize(), Status::Error);
+    // A time constant's scale of 0 is refused when it is set (stored, it would
+    // make every state saved from then on unreadable), and changes nothing.
+    assert_eq!(fmu.set("scale_taus", 0.0), Status::Error);
+    assert_eq!(fmu.set("scale_tauf", -0.0), Status::Error);
+    assert_eq!(fmu.initialize(), Status::Ok);
+    assert_eq!(fmu.get("scale_taus"), 1.0);
+    assert_eq!(fmu.get("scale_tauf"), 1.0);
 }

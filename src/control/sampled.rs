@@ -46,6 +46,7 @@
 //! `tests/python/test_digital_design.py` checks every design against an
 //! independent scipy Van Loan and two against Gauss–Legendre quadrature.
 
+use crate::analysis::balance;
 use crate::control::{InputWeight, StateWeight};
 use crate::model::layout::{N_INPUTS, N_STATES};
 use crate::model::{InputMatrix, SystemMatrix};
@@ -187,56 +188,6 @@ pub fn sampled_cost(
 fn power_of_two(x: f64) -> f64 {
     let exponent = if x.is_finite() { x.round().clamp(-1000.0, 1000.0) } else { 0.0 };
     2f64.powi(exponent as i32)
-}
-
-/// Parlett–Reinsch balancing by powers of two (no permutations): returns `t`
-/// with `m ← T⁻¹ m T`, `T = diag(t)`, so that row and column norms (off the
-/// diagonal) of each index are within a factor of 2. Exact: powers of two.
-/// Bounded: each accepted step lowers `Σ` row+column norms by ≥ 5 %, and a sweep
-/// cap stops pathological inputs.
-pub fn balance<const D: usize>(m: &mut SMatrix<f64, D, D>) -> [f64; D] {
-    let mut t = [1.0f64; D];
-    if m.iter().any(|x| !x.is_finite()) {
-        return t;
-    }
-    for _sweep in 0..200 {
-        let mut converged = true;
-        for i in 0..D {
-            let (mut column, mut row) = (0.0, 0.0);
-            for j in (0..D).filter(|&j| j != i) {
-                column += m[(j, i)].abs();
-                row += m[(i, j)].abs();
-            }
-            if column == 0.0 || row == 0.0 || !column.is_finite() || !row.is_finite() {
-                continue;
-            }
-            let (mut c, mut f) = (column, 1.0f64);
-            for _ in 0..1100 {
-                if c >= row / 2.0 {
-                    break;
-                }
-                c *= 4.0;
-                f *= 2.0;
-            }
-            for _ in 0..1100 {
-                if c < row * 2.0 {
-                    break;
-                }
-                c /= 4.0;
-                f /= 2.0;
-            }
-            if column * f + row / f < 0.95 * (column + row) {
-                converged = false;
-                t[i] *= f;
-                m.column_mut(i).scale_mut(f);
-                m.row_mut(i).scale_mut(1.0 / f);
-            }
-        }
-        if converged {
-            break;
-        }
-    }
-    t
 }
 
 /// `e^C` as `T e^{T⁻¹CT} T⁻¹` with the balancing of [`balance`]; `None` when the

@@ -173,7 +173,7 @@ def test_the_split_system_flies_like_the_monolith(fmu_dir, tmp_path):
 
 
 def test_a_failing_run_is_a_row_with_its_error(fmu_dir, tmp_path):
-    """tauf scaled to 0 is refused when the plant is built (the physical rows
+    """tauf scaled to 0 is refused by the FMU when it is set (the physical rows
     divide by it): every run fails, and every run is still a row."""
     spec = "runs = 3\nmaster_seed = 2\n[scenario]\nstop_time = 1.0\ntransient = 0.5\n[scales]\ntauf = { fixed = 0 }\n"
     campaign(fmu_dir, spec, tmp_path / "failing", "--jobs", "2")
