@@ -178,3 +178,15 @@ fn the_monolith_warns_when_its_digital_mode_keeps_the_papers_weights() {
     fmu.initialize();
     assert!(fmu.logger.log.lock().unwrap().iter().all(|(status, _, _)| *status != Status::Warning as c_int));
 }
+
+#[test]
+fn no_fmu_warns_with_its_start_values() {
+    for entry in heli_fmu::models::ALL {
+        let fmu = Instance::new(entry.description());
+        fmu.initialize();
+        let log = fmu.logger.log.lock().unwrap();
+        let warnings: Vec<&String> =
+            log.iter().filter(|(status, _, _)| *status == Status::Warning as c_int).map(|(_, _, m)| m).collect();
+        assert!(warnings.is_empty(), "{}: {warnings:?}", entry.description().model_identifier());
+    }
+}
