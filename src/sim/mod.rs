@@ -120,21 +120,6 @@ pub struct Simulation {
     held: ExogenousVector,
 }
 
-/// The schedules `config` starts at `start_time` — the digital controller's
-/// samples, and the noise samples where the controller sees the noise — can
-/// be resolved there ([`schedule`]).
-fn check_schedules(config: &Config, start_time: f64) -> Result<(), String> {
-    if config.is_digital() {
-        let what = format!("the digital controller's sample_period = {} s", config.sample_period);
-        schedule::check_resolvable(start_time, config.sample_period, &what)?;
-    }
-    if config.controller_enabled && config.noise_std.iter().any(|&s| s != 0.0) {
-        let what = format!("the measurement noise's noise_period = {} s", config.noise_period);
-        schedule::check_resolvable(start_time, config.noise_period, &what)?;
-    }
-    Ok(())
-}
-
 impl Simulation {
     /// Designs the controller for `config` and starts at rest (`x = 0`) at `start_time`.
     pub fn new(config: Config, start_time: f64) -> Result<Self, SimError> {
@@ -142,7 +127,7 @@ impl Simulation {
         if !start_time.is_finite() {
             return Err(SimError::InvalidStep(format!("start time {start_time} is not finite")));
         }
-        check_schedules(&config, start_time).map_err(SimError::StartTime)?;
+        schedule::check_config(&config, start_time).map_err(SimError::StartTime)?;
         // The controller (gains, feedforward) knows the design plant; the
         // open-loop eigenvalues are those of the flown one.
         let plant = config.design_plant();
@@ -611,8 +596,8 @@ impl Simulation {
         // A state saved before initialization may hold any start time; one that
         // runs must have schedules that can be stepped (a crafted blob could
         // hold an origin whose next sample instant never moves on).
-        check_schedules(&snapshot.config, d.sample_origin).map_err(SimError::StartTime)?;
-        check_schedules(&snapshot.config, d.noise_origin).map_err(SimError::StartTime)?;
+        schedule::check_config(&snapshot.config, d.sample_origin).map_err(SimError::StartTime)?;
+        schedule::check_config(&snapshot.config, d.noise_origin).map_err(SimError::StartTime)?;
         let mut sim = if snapshot.config != self.config {
             Simulation::new(snapshot.config.clone(), d.sample_origin)?
         } else {

@@ -10,6 +10,8 @@
 //! Such a start time is refused when the schedule is built, with a message
 //! that says which period it cannot resolve and where the limit lies.
 
+use super::config::Config;
+
 /// A period must span at least this many spacings of the doubles near the
 /// start time: the instants are then placed to 1/1024 of a period or better,
 /// far inside the steps' event tolerance. (With 0.01 s, start times up to
@@ -40,6 +42,21 @@ pub fn check_resolvable(origin: f64, period: f64, what: &str) -> Result<(), Stri
         spacing(origin),
         largest_origin(period)
     ))
+}
+
+/// The schedules `config` starts at `start_time` — the digital controller's
+/// samples, and the noise samples where the controller sees the noise — can
+/// be resolved there (see [`check_resolvable`]).
+pub(super) fn check_config(config: &Config, start_time: f64) -> Result<(), String> {
+    if config.is_digital() {
+        let what = format!("the digital controller's sample_period = {} s", config.sample_period);
+        check_resolvable(start_time, config.sample_period, &what)?;
+    }
+    if config.controller_enabled && config.noise_std.iter().any(|&s| s != 0.0) {
+        let what = format!("the measurement noise's noise_period = {} s", config.noise_period);
+        check_resolvable(start_time, config.noise_period, &what)?;
+    }
+    Ok(())
 }
 
 #[cfg(test)]
