@@ -1,0 +1,174 @@
+//! Scheduled Execution (FMI 3.0 chapter 5) for any model that offers it: the
+//! importer's scheduler activates the model partition of an input clock at
+//! each of its ticks with `fmi3ActivateModelPartition`.
+//!
+//! fmukit checks what FMI 3.0 §5.2.1 requires of every activation before the
+//! model sees it: a Scheduled Execution instance in Clock Activation Mode, an
+//! input clock with a partition, a finite activation time not before the start
+//! time and later than the previous activation of the same clock; for a
+//! clock of constant interval also that the time is a tick of its grid
+//! `startTime + shift + k·interval` (within 1e-9 of the interval) and the next
+//! one (no tick skipped: the scheduler activates every tick).
+
+use super::{allowed, CallError, CallResult, Instance, Interface};
+use crate::model::Model;
+use crate::slots::{Capabilities, ScheduledSlot};
+use crate::variables::{Causality, IntervalVariability, ValueType, Variable};
+
+/// Ticks closer than this fraction of the interval to the grid are on it.
+const TICK_TOLERANCE: f64 = 1e-9;
+
+/// The last activation of one clock.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Activation {
+    pub clock: u32,
+    pub time: f64,
+    /// The tick index of a constant clock.
+    pub tick: Option<i64>,
+}
+
+impl<M: Model, C: Capabilities<M>> Instance<M, C> {
+    /// The clock named by `vr`.
+    pub fn clock(&self, vr: u32) -> CallResult<&'static Variable<M::Binding>> {
+        let table = &self.description.variables;
+        match table.by_value_reference(vr) {
+            Some(v) if v.value_type == ValueType::Clock => Ok(v),
+            Some(v) => Err(CallError::error(format!("value reference {vr} is \"{}\", not a clock", v.name))),
+            None => {
+                let clocks: Vec<String> = table.clocks().map(|c| format!("\"{}\" = {}", c.name, c.value_reference)).collect();
+                Err(CallError::error(if clocks.is_empty() {
+                    format!("value reference {vr} is not a clock: this FMU has no clocks")
+                } else {
+                    format!("value reference {vr} is not a clock (the clocks: {})", clocks.join(", "))
+                }))
+            }
+        }
+    }
+
+    /// `fmi3ActivateModelPartition`: runs the partition of `clock` at `time`.
+    pub fn activate_model_partition(&mut self, clock: u32, time: f64) -> CallResult {
+        self.require_interface("ActivateModelPartition", Interface::ScheduledExecution)?;
+        self.require("ActivateModelPartition", allowed::ACTIVATE_MODEL_PARTITION)?;
+        let variable = self.clock(clock)?;
+        if variable.causality != Causality::Input || !C::Se::partitions().contains(&variable.binding) {
+            return Err(CallError::error(format!(
+                "\"{}\" is not an input clock with a model partition: only those are activated",
+                variable.name
+            )));
+        }
+        if !time.is_finite() {
+            return Err(CallError::error(format!("activationTime = {time} is not finite")));
+        }
+        if time < self.start_time {
+            return Err(CallError::error(format!(
+                "activationTime = {time} is before startTime = {}",
+                self.start_time
+            )));
+        }
+        let last = self.activations.iter().find(|a| a.clock == clock).copied();
+        if let Some(last) = last {
+            if time <= last.time {
+                return Err(CallError::error(format!(
+                    "activationTime = {time} does not follow the previous activation of \"{}\" at {} (FMI 3.0 §5.2.1: activation times increase)",
+                    variable.name, last.time
+                )));
+            }
+        }
+        let tick = self.tick_of(variable, time, last)?;
+        ScheduledSlotCall::<M, C>::activate(&mut self.model, variable, time)?;
+        let activation = Activation { clock, time, tick };
+        match self.activations.iter_mut().find(|a| a.clock == clock) {
+            Some(slot) => *slot = activation,
+            None => self.activations.push(activation),
+        }
+        Ok(())
+    }
+
+    /// The tick index of `time` on a constant clock's grid, checked to be the next one.
+    fn tick_of(&self, clock: &Variable<M::Binding>, time: f64, last: Option<Activation>) -> CallResult<Option<i64>> {
+        let Some(attributes) = clock.clock else { return Ok(None) };
+        if attributes.interval_variability != IntervalVariability::Constant {
+            return Ok(None);
+        }
+        let Some(interval) = attributes.interval else { return Ok(None) };
+        let origin = self.start_time + attributes.shift.unwrap_or(0.0);
+        let k = ((time - origin) / interval).round();
+        let on_grid = (time - (origin + k * interval)).abs() <= TICK_TOLERANCE * interval;
+        let expected = last.and_then(|a| a.tick).map_or(0, |t| t + 1);
+        if !on_grid || k as i64 != expected {
+            return Err(CallError::error(format!(
+                "activationTime = {time} is not the next tick of the clock \"{}\": that is {} (ticks every {interval} s from \
+                 {origin}; one activation per tick, in order)",
+                clock.name,
+                origin + expected as f64 * interval
+            )));
+        }
+        Ok(Some(expected))
+    }
+
+    /// `fmi3GetIntervalDecimal`: the interval of each clock (constant: the
+    /// declared one; otherwise the model's), and its qualifier.
+    pub fn intervals(&mut self, vrs: &[u32]) -> CallResult<Vec<(f64, IntervalQualifier)>> {
+        self.require("GetIntervalDecimal", allowed::GET)?;
+        let mut out = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let clock = self.clock(vr)?;
+            let attributes = clock.clock.ok_or_else(|| CallError::error("internal error: a clock without attributes"))?;
+            let entry = match (attributes.interval_variability, attributes.interval) {
+                (IntervalVariability::Constant, Some(interval)) => (interval, IntervalQualifier::Unchanged),
+                (IntervalVariability::Triggered, _) => {
+                    return Err(CallError::error(format!(
+                        "\"{}\" is a triggered clock: it has no interval",
+                        clock.name
+                    )))
+                }
+                _ => match ScheduledSlotCall::<M, C>::interval(&mut self.model, clock)? {
+                    Some(interval) => (interval, IntervalQualifier::Changed),
+                    None => (0.0, IntervalQualifier::NotYetKnown),
+                },
+            };
+            out.push(entry);
+        }
+        Ok(out)
+    }
+
+    /// `fmi3GetClock`: whether each output clock ticked.
+    pub fn output_clocks(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
+        self.require("GetClock", allowed::GET)?;
+        let mut out = Vec::with_capacity(vrs.len());
+        for &vr in vrs {
+            let clock = self.clock(vr)?;
+            if clock.causality != Causality::Output {
+                return Err(CallError::error(format!(
+                    "\"{}\" is an input clock: in Scheduled Execution the scheduler activates it with fmi3ActivateModelPartition, and it is not read",
+                    clock.name
+                )));
+            }
+            out.push(ScheduledSlotCall::<M, C>::output_clock(&mut self.model, clock)?);
+        }
+        Ok(out)
+    }
+}
+
+/// `fmi3IntervalQualifier`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntervalQualifier {
+    NotYetKnown = 0,
+    Unchanged = 1,
+    Changed = 2,
+}
+
+/// The Scheduled Execution slot of `C`, spelled once.
+struct ScheduledSlotCall<M, C>(std::marker::PhantomData<(M, C)>);
+
+impl<M: Model, C: Capabilities<M>> ScheduledSlotCall<M, C> {
+    fn activate(model: &mut M, clock: &Variable<M::Binding>, time: f64) -> CallResult {
+        Ok(<C::Se as ScheduledSlot<M>>::activate(model, clock, time)?)
+    }
+    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> CallResult<Option<f64>> {
+        Ok(<C::Se as ScheduledSlot<M>>::interval(model, clock)?)
+    }
+    fn output_clock(model: &mut M, clock: &Variable<M::Binding>) -> CallResult<bool> {
+        Ok(<C::Se as ScheduledSlot<M>>::output_clock(model, clock)?)
+    }
+}
