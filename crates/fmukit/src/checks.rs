@@ -49,10 +49,15 @@ fn check_variable<B: Copy + PartialEq>(
     let fmi3_only_type = v.value_type.fmi2_name().is_none();
     if v.editions.has_fmi2() && interfaces.fmi2 {
         if fmi3_only_type {
-            return Err(format!("type {} exists in FMI 3.0 only: mark the variable only_fmi3()", v.value_type.fmi3_name()));
+            return Err(format!(
+                "type {} exists in FMI 3.0 only: mark the variable only_fmi3()",
+                v.value_type.fmi3_name()
+            ));
         }
         if v.is_array() || !v.clocks.is_empty() || v.causality == Causality::StructuralParameter {
-            return Err("arrays, clocked variables and structural parameters exist in FMI 3.0 only: mark it only_fmi3()".into());
+            return Err(
+                "arrays, clocked variables and structural parameters exist in FMI 3.0 only: mark it only_fmi3()".into(),
+            );
         }
     }
     if v.editions == Editions::Fmi3Only && !interfaces.fmi3 {
@@ -111,8 +116,14 @@ fn check_variable<B: Copy + PartialEq>(
             };
             let integer = matches!(
                 p.value_type,
-                ValueType::UInt8 | ValueType::UInt16 | ValueType::UInt32 | ValueType::UInt64 | ValueType::Int8
-                    | ValueType::Int16 | ValueType::Integer | ValueType::Int64
+                ValueType::UInt8
+                    | ValueType::UInt16
+                    | ValueType::UInt32
+                    | ValueType::UInt64
+                    | ValueType::Int8
+                    | ValueType::Int16
+                    | ValueType::Integer
+                    | ValueType::Int64
             );
             if !(integer && (p.causality == Causality::StructuralParameter || p.variability == Variability::Constant)) {
                 return Err(format!(

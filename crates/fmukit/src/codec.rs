@@ -138,7 +138,8 @@ impl<'a> Reader<'a> {
     /// A length-prefixed UTF-8 string of at most `max` bytes.
     pub fn str(&mut self, max: usize, what: &str) -> Result<String, DecodeError> {
         let bytes = self.block(max, what)?;
-        String::from_utf8(bytes.to_vec()).map_err(|_| DecodeError(format!("serialized state has a {what} that is not UTF-8")))
+        String::from_utf8(bytes.to_vec())
+            .map_err(|_| DecodeError(format!("serialized state has a {what} that is not UTF-8")))
     }
     /// A finite `f64`, or an error naming `what`.
     pub fn finite(&mut self, what: &str) -> Result<f64, DecodeError> {

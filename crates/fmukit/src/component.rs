@@ -82,7 +82,8 @@ pub trait AnyInstance: Send {
         get_bool, set_bool: bool;
     }
     /// The strings (valid until the next string call on this instance).
-    fn get_strings(&mut self, function: &str, vrs: &[u32], n_values: Option<usize>) -> CallResult<&[std::ffi::CString]>;
+    fn get_strings(&mut self, function: &str, vrs: &[u32], n_values: Option<usize>)
+        -> CallResult<&[std::ffi::CString]>;
     fn set_strings(&mut self, function: &str, vrs: &[u32], values: &[&str]) -> CallResult;
     fn get_binaries(&mut self, vrs: &[u32], n_values: usize) -> CallResult<&[Vec<u8>]>;
     fn set_binaries(&mut self, vrs: &[u32], values: &[&[u8]]) -> CallResult;
@@ -258,7 +259,12 @@ impl<M: Model, C: Capabilities<M>> AnyInstance for Instance<M, C> {
         get_bool, set_bool: bool;
     }
 
-    fn get_strings(&mut self, function: &str, vrs: &[u32], n_values: Option<usize>) -> CallResult<&[std::ffi::CString]> {
+    fn get_strings(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        n_values: Option<usize>,
+    ) -> CallResult<&[std::ffi::CString]> {
         Instance::get_strings(self, function, vrs, n_values)
     }
     fn set_strings(&mut self, function: &str, vrs: &[u32], values: &[&str]) -> CallResult {

@@ -107,8 +107,8 @@ pub use model::{
 pub use registry::{fmu, DescriptionInfo, Fmu, FmuBuilder, Registry};
 pub use variables::{
     Authorship, BaseUnit, Causality, ClockAttributes, DefaultExperiment, Dependencies, Dimension, DisplayUnit,
-    Editions, EnumerationItem, EnumerationType, Initial, IntervalVariability, ModelInfo, Start, Structure, Table,
-    Unit, ValueType, Variability, Variable, Variables,
+    Documentation, Editions, EnumerationItem, EnumerationType, Initial, IntervalVariability, ModelInfo, Start,
+    Structure, Table, Unit, ValueType, Variability, Variable, Variables,
 };
 
 /// What a model file needs, in one `use fmukit::prelude::*;`.

@@ -53,6 +53,11 @@ pub trait DescriptionInfo: Send + Sync {
     fn fmi3_variables(&self) -> &[crate::arrays::Fmi3Variable];
     fn default_experiment(&self) -> Option<crate::variables::DefaultExperiment>;
     fn units(&self) -> &'static [crate::variables::Unit];
+    fn documentation(&self) -> crate::variables::Documentation;
+    fn authorship(&self) -> crate::variables::Authorship;
+    fn resources(&self) -> &'static [(&'static str, &'static [u8])];
+    /// The FMI 3.0 description of a run of scalars (see [`crate::arrays::array_description`]).
+    fn fmi3_description(&self, variable: &crate::arrays::Fmi3Variable) -> String;
 }
 
 impl<B: Copy + PartialEq + Send + Sync + 'static> DescriptionInfo for Description<B> {
@@ -118,6 +123,18 @@ impl<B: Copy + PartialEq + Send + Sync + 'static> DescriptionInfo for Descriptio
     }
     fn units(&self) -> &'static [crate::variables::Unit] {
         self.info().units
+    }
+    fn documentation(&self) -> crate::variables::Documentation {
+        self.info().documentation
+    }
+    fn authorship(&self) -> crate::variables::Authorship {
+        self.info().authorship
+    }
+    fn resources(&self) -> &'static [(&'static str, &'static [u8])] {
+        self.info().resources
+    }
+    fn fmi3_description(&self, variable: &crate::arrays::Fmi3Variable) -> String {
+        crate::arrays::array_description(&self.variables, variable)
     }
 }
 
@@ -313,7 +330,9 @@ fn check_partitions<M: Model>(description: &Description<M::Binding>, partitions:
     for binding in partitions {
         match table.by_binding(*binding) {
             Some(v) if v.value_type == crate::ValueType::Clock && v.causality == Causality::Input => {}
-            Some(v) => return Err(format!("the partition {binding:?} is bound to \"{}\", which is no input clock", v.name)),
+            Some(v) => {
+                return Err(format!("the partition {binding:?} is bound to \"{}\", which is no input clock", v.name))
+            }
             None => return Err(format!("the partition {binding:?} is bound to no variable")),
         }
     }
@@ -340,7 +359,8 @@ where
         Ok(d) => d,
         Err(e) => return Err((logger, CallError::error(e))),
     };
-    let instance = Instance::<M, Caps<Cs, Me, Se, Dd, St>>::new(logger, options, description, resources, instance_name)?;
+    let instance =
+        Instance::<M, Caps<Cs, Me, Se, Dd, St>>::new(logger, options, description, resources, instance_name)?;
     Ok(Box::new(instance))
 }
 
@@ -379,9 +399,7 @@ impl Registry {
 
     /// The FMU called `model_identifier`.
     pub fn by_identifier(&self, model_identifier: &str) -> Option<&'static Fmu> {
-        self.fmus
-            .iter()
-            .find(|fmu| fmu.description().is_ok_and(|d| d.model_identifier() == model_identifier))
+        self.fmus.iter().find(|fmu| fmu.description().is_ok_and(|d| d.model_identifier() == model_identifier))
     }
 
     /// `"Helicopter {…}, …"`: what a refused identity is compared with.

@@ -37,7 +37,8 @@ pub trait CoSimulationSlot<M: Model>: 'static {
     /// Advances from `current` by `h` (checked: finite, > 0, before the stop
     /// time), stopping early where allowed; the time reached and whether an
     /// event needs handling there.
-    fn step(model: &mut M, state: &mut Self::State, current: f64, h: f64, options: StepOptions) -> ModelResult<Stepped>;
+    fn step(model: &mut M, state: &mut Self::State, current: f64, h: f64, options: StepOptions)
+        -> ModelResult<Stepped>;
     /// Where the next step must begin.
     fn current_time(model: &M, state: &Self::State) -> f64;
     /// FMI 3.0 Event Mode in Co-Simulation: handles what is due now.
@@ -284,7 +285,12 @@ pub trait DerivativesSlot<M: Model>: 'static {
 
 impl<M: Model> DerivativesSlot<M> for Off {
     const OFFERED: bool = false;
-    fn partial(_: &mut M, _: (&Variable<M::Binding>, usize), _: (&Variable<M::Binding>, usize), _: bool) -> ModelResult<f64> {
+    fn partial(
+        _: &mut M,
+        _: (&Variable<M::Binding>, usize),
+        _: (&Variable<M::Binding>, usize),
+        _: bool,
+    ) -> ModelResult<f64> {
         not_offered("partial derivatives (providesDirectionalDerivative = false)")
     }
 }

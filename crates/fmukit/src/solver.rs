@@ -79,7 +79,13 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
         model.event_indicators(&mut state.indicators)
     }
 
-    fn step(model: &mut M, state: &mut SolverState, current: f64, h: f64, options: StepOptions) -> ModelResult<Stepped> {
+    fn step(
+        model: &mut M,
+        state: &mut SolverState,
+        current: f64,
+        h: f64,
+        options: StepOptions,
+    ) -> ModelResult<Stepped> {
         if !is_close(current, state.next_communication_point) {
             return Err(format!(
                 "currentCommunicationPoint = {current} is not where the last step ended ({}); steps must be consecutive",

@@ -332,7 +332,8 @@ pub struct BaseUnit {
 
 impl BaseUnit {
     /// A dimensionless unit with factor 1.
-    pub const ONE: BaseUnit = BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 };
+    pub const ONE: BaseUnit =
+        BaseUnit { kg: 0, m: 0, s: 0, a: 0, k: 0, mol: 0, cd: 0, rad: 0, factor: 1.0, offset: 0.0 };
 
     /// `(attribute name, exponent)` in the schema's order.
     pub fn exponents(&self) -> [(&'static str, i32); 8] {
@@ -435,6 +436,10 @@ pub struct ModelInfo<B: 'static> {
     pub state_version: u32,
     /// Co-Simulation: `canHandleVariableCommunicationStepSize`.
     pub variable_step_size: bool,
+    /// The FMU's `documentation/index.html`: its title and hand-written parts.
+    pub documentation: Documentation,
+    /// Files packed into the FMU's `resources/` folder: `(name, contents)`.
+    pub resources: &'static [(&'static str, &'static [u8])],
     /// The description, built once with the capabilities of the FMU's registration.
     pub(crate) cache: OnceLock<Result<crate::description::Description<B>, String>>,
 }
@@ -450,7 +455,13 @@ impl<B: 'static> ModelInfo<B> {
         ModelInfo {
             model_identifier,
             description,
-            authorship: Authorship { author: None, version: None, license: None, copyright: None, generation_tool: None },
+            authorship: Authorship {
+                author: None,
+                version: None,
+                license: None,
+                copyright: None,
+                generation_tool: None,
+            },
             default_experiment: None,
             units: &[],
             array_descriptions: &[],
@@ -459,6 +470,8 @@ impl<B: 'static> ModelInfo<B> {
             state_magic: FMUKIT_STATE_MAGIC,
             state_version: 1,
             variable_step_size: true,
+            documentation: Documentation { title: "", introduction: "", fmi3_introduction: "" },
+            resources: &[],
             cache: OnceLock::new(),
         }
     }
@@ -498,6 +511,29 @@ impl<B: 'static> ModelInfo<B> {
         self.variable_step_size = variable;
         self
     }
+
+    pub const fn with_documentation(mut self, documentation: Documentation) -> Self {
+        self.documentation = documentation;
+        self
+    }
+
+    pub const fn with_resources(mut self, resources: &'static [(&'static str, &'static [u8])]) -> Self {
+        self.resources = resources;
+        self
+    }
+}
+
+/// The hand-written parts of an FMU's `documentation/index.html` (HTML);
+/// the variable tables are generated from the table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Documentation {
+    /// After the model identifier in the page's heading (may be empty).
+    pub title: &'static str,
+    /// The introduction of both editions' pages.
+    pub introduction: &'static str,
+    /// What the FMI 3.0 page adds (before and after the introduction:
+    /// split by the first `<h2>` of this text; may be empty).
+    pub fmi3_introduction: &'static str,
 }
 
 /// The `ModelStructure` entries a table gets unless its model says otherwise:
@@ -885,13 +921,25 @@ impl<B: Copy + PartialEq> Table<B> {
     }
 
     /// A constant (`variability = constant`, a local with its value as start).
-    pub fn constant(&mut self, name: impl Into<String>, value_type: ValueType, value: Start, binding: B) -> &mut Variable<B> {
+    pub fn constant(
+        &mut self,
+        name: impl Into<String>,
+        value_type: ValueType,
+        value: Start,
+        binding: B,
+    ) -> &mut Variable<B> {
         let kind = (Causality::Local, Variability::Constant, None);
         self.push(name, kind, value_type, binding).with_start(value)
     }
 
     /// FMI 3.0: a clock of `causality` (input or output).
-    pub fn clock(&mut self, name: impl Into<String>, causality: Causality, clock: ClockAttributes, binding: B) -> &mut Variable<B> {
+    pub fn clock(
+        &mut self,
+        name: impl Into<String>,
+        causality: Causality,
+        clock: ClockAttributes,
+        binding: B,
+    ) -> &mut Variable<B> {
         let v = self.push(name, (causality, Variability::Discrete, None), ValueType::Clock, binding).only_fmi3();
         v.clock = Some(clock);
         v

@@ -9,9 +9,7 @@ use quick_xml::events::{BytesDecl, Event};
 
 use crate::arrays::{array_description, Fmi3Variable};
 use crate::description::Interfaces;
-use crate::variables::{
-    Causality, Dependencies, Dimension, Start, ValueType, Variable, Variables, LOG_CATEGORIES,
-};
+use crate::variables::{Causality, Dependencies, Dimension, Start, ValueType, Variable, Variables, LOG_CATEGORIES};
 use crate::xml2::{
     authorship_attributes, causality, guid_of, initial, real, start_value, variability, write_default_experiment,
     write_unit_definitions, XmlWriter,

@@ -183,7 +183,8 @@ pub unsafe fn out<'a, T>(p: *mut T, what: &str) -> CallResult<&'a mut T> {
 /// The pointer an `fmi*Instantiate*` function returns for `instance`.
 pub fn into_handle(instance: Box<dyn AnyInstance>) -> *mut c_void {
     let edition = instance.options().edition;
-    Box::into_raw(Box::new(Component { magic: COMPONENT_MAGIC, edition, busy: false, poisoned: false, instance })).cast()
+    Box::into_raw(Box::new(Component { magic: COMPONENT_MAGIC, edition, busy: false, poisoned: false, instance }))
+        .cast()
 }
 
 /// `fmi2FreeInstance` / `fmi3FreeInstance`: frees the instance behind `c`

@@ -75,13 +75,18 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         }
         let table = &self.description.variables;
         let exchange = self.options.interface == Interface::ModelExchange;
-        let is_state = |v: &Variable<M::Binding>| table.derivatives().any(|d| d.derivative_of == Some(v.value_reference));
+        let is_state =
+            |v: &Variable<M::Binding>| table.derivatives().any(|d| d.derivative_of == Some(v.value_reference));
         let (unknown_rule, known_rule) = if exchange {
             ("unknowns must be outputs or state derivatives", "knowns must be inputs or continuous states")
         } else {
             ("unknowns must be outputs", "knowns must be inputs")
         };
-        let check = |&(v, element): &ElementRef<M::Binding>, role: &str, legal: bool, what: &str| -> CallResult<ElementRef<M::Binding>> {
+        let check = |&(v, element): &ElementRef<M::Binding>,
+                     role: &str,
+                     legal: bool,
+                     what: &str|
+         -> CallResult<ElementRef<M::Binding>> {
             if !v.value_type.is_float() || !legal {
                 return Err(CallError::error(format!(
                     "{} (value reference {}) cannot be {role}: {what}",
@@ -94,7 +99,12 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             .iter()
             .map(|e| {
                 let v = e.0;
-                check(e, "an unknown", v.causality == Causality::Output || (exchange && v.derivative_of.is_some()), unknown_rule)
+                check(
+                    e,
+                    "an unknown",
+                    v.causality == Causality::Output || (exchange && v.derivative_of.is_some()),
+                    unknown_rule,
+                )
             })
             .collect::<CallResult<Vec<_>>>()?;
         let known_vars = knowns

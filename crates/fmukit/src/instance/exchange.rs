@@ -207,7 +207,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                 Edition::Fmi3 => "nEventIndicators",
             };
             return Err(CallError::error(if expected == 0 {
-                format!("{argument} = {}, but this FMU has no event indicators (numberOfEventIndicators = 0)", out.len())
+                format!(
+                    "{argument} = {}, but this FMU has no event indicators (numberOfEventIndicators = 0)",
+                    out.len()
+                )
             } else {
                 format!("{argument} = {}, but this FMU has {expected} event indicators", out.len())
             }));

@@ -17,9 +17,9 @@ mod state;
 mod stepping;
 mod values;
 
-pub use state::{SavedState, StateHandle, StateStore};
 pub use exchange::EventInfo;
 pub use scheduled::{Activation, IntervalQualifier};
+pub use state::{SavedState, StateHandle, StateStore};
 pub use stepping::StepOutcome;
 pub use values::{ElementRef, Family};
 
@@ -358,7 +358,13 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             Interface::CoSimulation | Interface::ScheduledExecution => Phase::StepComplete,
         };
         let summary = self.model.summary();
-        self.logger.log(Status::Ok, || if summary.is_empty() { "initialized".into() } else { format!("initialized: {summary}") });
+        self.logger.log(Status::Ok, || {
+            if summary.is_empty() {
+                "initialized".into()
+            } else {
+                format!("initialized: {summary}")
+            }
+        });
         for warning in self.model.warnings() {
             self.logger.log(Status::Warning, || {
                 format!("{}: {warning}", self.options.edition.function("ExitInitializationMode"))
@@ -377,8 +383,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     /// `fmi2Reset` / `fmi3Reset`: back to `instantiated` with every start value.
     pub fn reset(&mut self) -> CallResult {
         self.require("Reset", allowed::ANY)?;
-        let model =
-            fresh_model::<M>(self.description, self.options, self.resources.as_deref(), &self.instance_name)?;
+        let model = fresh_model::<M>(self.description, self.options, self.resources.as_deref(), &self.instance_name)?;
         self.model = model;
         self.phase = Phase::Instantiated;
         self.start_time = 0.0;
@@ -460,11 +465,8 @@ pub(crate) fn apply_start_values<M: Model>(model: &mut M, description: &Descript
         if variable.causality == Causality::Independent || variable.value_type == ValueType::Clock {
             continue;
         }
-        let starts: Vec<Start> = if variable.is_array() {
-            variable.array_start.clone()
-        } else {
-            variable.start.into_iter().collect()
-        };
+        let starts: Vec<Start> =
+            if variable.is_array() { variable.array_start.clone() } else { variable.start.into_iter().collect() };
         if starts.is_empty() {
             continue;
         }

@@ -35,7 +35,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             Some(v) if v.value_type == ValueType::Clock => Ok(v),
             Some(v) => Err(CallError::error(format!("value reference {vr} is \"{}\", not a clock", v.name))),
             None => {
-                let clocks: Vec<String> = table.clocks().map(|c| format!("\"{}\" = {}", c.name, c.value_reference)).collect();
+                let clocks: Vec<String> =
+                    table.clocks().map(|c| format!("\"{}\" = {}", c.name, c.value_reference)).collect();
                 Err(CallError::error(if clocks.is_empty() {
                     format!("value reference {vr} is not a clock: this FMU has no clocks")
                 } else {
@@ -60,10 +61,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             return Err(CallError::error(format!("activationTime = {time} is not finite")));
         }
         if time < self.start_time {
-            return Err(CallError::error(format!(
-                "activationTime = {time} is before startTime = {}",
-                self.start_time
-            )));
+            return Err(CallError::error(format!("activationTime = {time} is before startTime = {}", self.start_time)));
         }
         let last = self.activations.iter().find(|a| a.clock == clock).copied();
         if let Some(last) = last {
@@ -113,7 +111,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let clock = self.clock(vr)?;
-            let attributes = clock.clock.ok_or_else(|| CallError::error("internal error: a clock without attributes"))?;
+            let attributes =
+                clock.clock.ok_or_else(|| CallError::error("internal error: a clock without attributes"))?;
             let entry = match (attributes.interval_variability, attributes.interval) {
                 (IntervalVariability::Constant, Some(interval)) => (interval, IntervalQualifier::Unchanged),
                 (IntervalVariability::Triggered, _) => {

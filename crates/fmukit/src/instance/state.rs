@@ -146,8 +146,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], slot: &mut StateHandle) -> CallResult {
         self.require_fmu_states("DeSerializeFMUstate")?;
         let info = self.description.info();
-        let (caller, mut payload) = open(bytes, info.state_magic, info.state_version, self.identity())
-            .map_err(|e| CallError::error(e.0))?;
+        let (caller, mut payload) =
+            open(bytes, info.state_magic, info.state_version, self.identity()).map_err(|e| CallError::error(e.0))?;
         let bad = || CallError::error("serialized state has malformed instance data");
         let mut r = Reader::new(&caller);
         let phase = Phase::from_code(r.u8().map_err(|_| bad())?).ok_or_else(bad)?;

@@ -54,7 +54,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     #[inline(always)]
     pub fn do_step(&mut self, current: f64, h: f64) -> CallResult {
         self.check_step(current, h)?;
-        let options = StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
+        let options =
+            StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, current, h, options)?;
         if stepped.terminate_simulation {
             return Err(CallError {

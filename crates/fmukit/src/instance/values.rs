@@ -147,9 +147,9 @@ impl Scalar for i64 {
     #[inline]
     fn to_value(self, value_type: ValueType) -> Result<Value<'static>, String> {
         match value_type {
-            ValueType::Enumeration(ty) => i32::try_from(self)
-                .map(Value::Integer)
-                .map_err(|_| format!("{self} is not an item of {}", ty.name)),
+            ValueType::Enumeration(ty) => {
+                i32::try_from(self).map(Value::Integer).map_err(|_| format!("{self} is not an item of {}", ty.name))
+            }
             _ => Ok(Value::Int64(self)),
         }
     }
@@ -176,9 +176,9 @@ pub(crate) fn extent_of<M: Model>(
                     .by_value_reference(vr)
                     .ok_or_else(|| CallError::error(format!("internal error: no dimension {vr}")))?;
                 let value = model.get(parameter, 0)?;
-                value.as_extent().ok_or_else(|| {
-                    CallError::error(format!("{} = {value:?} is not a size", parameter.name))
-                })?
+                value
+                    .as_extent()
+                    .ok_or_else(|| CallError::error(format!("{} = {value:?} is not a size", parameter.name)))?
             }
         };
         n = n.saturating_mul(extent);
@@ -228,9 +228,9 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                 Shape::Scalar => all.push((head, 0)),
                 Shape::Run => {
                     for &element in &variable.elements {
-                        let v = table.by_value_reference(element).ok_or_else(|| {
-                            CallError::error(format!("internal error: no element {element}"))
-                        })?;
+                        let v = table
+                            .by_value_reference(element)
+                            .ok_or_else(|| CallError::error(format!("internal error: no element {element}")))?;
                         all.push((v, 0));
                     }
                 }
@@ -318,10 +318,17 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
 
     /// `fmi2GetString` / `fmi3GetString`: the strings, copied into the
     /// instance (valid until its next string call).
-    pub fn get_strings(&mut self, function: &str, vrs: &[u32], n_values: Option<usize>) -> CallResult<&[std::ffi::CString]> {
+    pub fn get_strings(
+        &mut self,
+        function: &str,
+        vrs: &[u32],
+        n_values: Option<usize>,
+    ) -> CallResult<&[std::ffi::CString]> {
         self.require(function, allowed::GET)?;
         let elements: Vec<ElementRef<M::Binding>> = match self.options.edition {
-            Edition::Fmi2 => vrs.iter().map(|&vr| Ok((self.fmi2_element(vr, Family::String)?, 0))).collect::<CallResult<_>>()?,
+            Edition::Fmi2 => {
+                vrs.iter().map(|&vr| Ok((self.fmi2_element(vr, Family::String)?, 0))).collect::<CallResult<_>>()?
+            }
             Edition::Fmi3 => self.fmi3_elements(vrs, Some(Family::String), n_values)?,
         };
         let mut strings = Vec::with_capacity(elements.len());
@@ -388,16 +395,12 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     }
 
     /// `fmi2SetString` / `fmi3SetString` / `fmi3SetBinary`: as the numeric sets.
-    pub fn set_texts(
-        &mut self,
-        function: &str,
-        family: Family,
-        vrs: &[u32],
-        values: &[Value<'_>],
-    ) -> CallResult {
+    pub fn set_texts(&mut self, function: &str, family: Family, vrs: &[u32], values: &[Value<'_>]) -> CallResult {
         self.require(function, self.set_phases(family))?;
         let elements: Vec<ElementRef<M::Binding>> = match self.options.edition {
-            Edition::Fmi2 => vrs.iter().map(|&vr| Ok((self.fmi2_element(vr, family)?, 0))).collect::<CallResult<_>>()?,
+            Edition::Fmi2 => {
+                vrs.iter().map(|&vr| Ok((self.fmi2_element(vr, family)?, 0))).collect::<CallResult<_>>()?
+            }
             Edition::Fmi3 => self.fmi3_elements(vrs, Some(family), Some(values.len()))?,
         };
         let mut batch = Vec::with_capacity(elements.len());
@@ -444,7 +447,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         }
         match variable.causality {
             Causality::Input => {
-                if phase == Phase::ContinuousTimeMode && (variable.variability != Variability::Continuous || !matches!(family, Family::Real | Family::Float32)) {
+                if phase == Phase::ContinuousTimeMode
+                    && (variable.variability != Variability::Continuous
+                        || !matches!(family, Family::Real | Family::Float32))
+                {
                     return refuse(format!(
                         "{} is discrete: in continuous-time mode only continuous inputs can be set",
                         variable.name
@@ -486,7 +492,9 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                     Causality::Local => "a local variable",
                     _ => "the independent variable",
                 },
-                if matches!(variable.initial, Some(Initial::Exact | Initial::Approx)) && variable.variability != Variability::Constant {
+                if matches!(variable.initial, Some(Initial::Exact | Initial::Approx))
+                    && variable.variability != Variability::Constant
+                {
                     " after initialization"
                 } else {
                     ""

@@ -128,10 +128,13 @@ pub unsafe fn fmi2Instantiate(
             Err(e) => return refuse(&logger, e.message),
         };
         let Some(fmu) = registry.find(Edition::Fmi2, guid) else {
-            return refuse(&logger, format!(
+            return refuse(
+                &logger,
+                format!(
                 "fmuGUID {guid} is none of this library's FMUs ({}): the modelDescription.xml belongs to another build",
                 registry.identities(Edition::Fmi2)
-            ));
+            ),
+            );
         };
         let description = match fmu.description() {
             Ok(d) => d,
@@ -146,11 +149,14 @@ pub unsafe fn fmi2Instantiate(
                 Interface::ModelExchange => ("Co-Simulation (fmi2CoSimulation", FMI2_CO_SIMULATION),
                 _ => ("Model Exchange (fmi2ModelExchange", FMI2_MODEL_EXCHANGE),
             };
-            return refuse(&logger, format!(
-                "fmuType = {}: {} supports {other} = {code}) only",
-                if interface == Interface::ModelExchange { "fmi2ModelExchange" } else { "fmi2CoSimulation" },
-                description.model_identifier()
-            ));
+            return refuse(
+                &logger,
+                format!(
+                    "fmuType = {}: {} supports {other} = {code}) only",
+                    if interface == Interface::ModelExchange { "fmi2ModelExchange" } else { "fmi2CoSimulation" },
+                    description.model_identifier()
+                ),
+            );
         }
         // SAFETY: NULL is legal (no resources); otherwise NUL-terminated.
         let resources = if fmu_resource_location.is_null() {
@@ -162,7 +168,12 @@ pub unsafe fn fmi2Instantiate(
         match fmu.instantiate(logger, Options::fmi2(interface), resources, instance_name) {
             Ok(instance) => {
                 instance.logger().log(Status::Ok, || {
-                    format!("instantiated {} {} for {}", description.model_identifier(), description.guid(), interface.name())
+                    format!(
+                        "instantiated {} {} for {}",
+                        description.model_identifier(),
+                        description.guid(),
+                        interface.name()
+                    )
                 });
                 into_handle(instance)
             }
@@ -277,9 +288,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const Fmi2Real,
 ) -> Status {
     unsafe {
-        call(c, "fmi2SetReal", |i| {
-            i.set_f64("SetReal", input_slice(vr, nvr, "vr")?, input_slice(value, nvr, "value")?)
-        })
+        call(c, "fmi2SetReal", |i| i.set_f64("SetReal", input_slice(vr, nvr, "vr")?, input_slice(value, nvr, "value")?))
     }
 }
 
@@ -595,9 +604,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(c: Fmi2Component, derivatives: *mut 
 
 pub unsafe extern "C" fn fmi2GetEventIndicators(c: Fmi2Component, indicators: *mut Fmi2Real, ni: usize) -> Status {
     unsafe {
-        call(c, "fmi2GetEventIndicators", |i| {
-            i.get_event_indicators(output_slice(indicators, ni, "eventIndicators")?)
-        })
+        call(c, "fmi2GetEventIndicators", |i| i.get_event_indicators(output_slice(indicators, ni, "eventIndicators")?))
     }
 }
 

@@ -137,7 +137,11 @@ pub unsafe extern "C" fn fmi3GetIntervalFraction(
 ) -> Status {
     unsafe {
         call(instance, "fmi3GetIntervalFraction", |i| {
-            not_offered(i, input_slice(vrs, n, "valueReferences")?, "no clock has a fractional interval (supportsFraction)")
+            not_offered(
+                i,
+                input_slice(vrs, n, "valueReferences")?,
+                "no clock has a fractional interval (supportsFraction)",
+            )
         })
     }
 }
