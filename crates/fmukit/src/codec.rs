@@ -165,6 +165,10 @@ impl<'a> Reader<'a> {
         }
         self.take(len)
     }
+    /// How many bytes are left.
+    pub fn remaining(&self) -> usize {
+        self.bytes.len() - self.at
+    }
     /// Fails unless every byte was read.
     pub fn finish(&self) -> Result<(), DecodeError> {
         match self.bytes.len() - self.at {
@@ -246,4 +250,117 @@ pub fn open<'a>(
     }
     let caller = r.block(MAX_CALLER_BYTES, "instance data")?.to_vec();
     Ok((caller, r))
+}
+
+/// A value that writes itself into a serialised state and reads itself back
+/// ([`crate::snapshot_fields!`] serialises a model field by field with it).
+pub trait Field: Sized {
+    fn write(&self, w: &mut Writer);
+    fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError>;
+}
+
+macro_rules! field_by_le_bytes {
+    ($($ty:ty),*) => {$(
+        impl Field for $ty {
+            fn write(&self, w: &mut Writer) {
+                w.bytes(&self.to_le_bytes());
+            }
+            fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError> {
+                let bytes = r.take(std::mem::size_of::<$ty>())?;
+                Ok(<$ty>::from_le_bytes(bytes.try_into().map_err(|_| DecodeError("serialized state is truncated".into()))?))
+            }
+        }
+    )*};
+}
+
+field_by_le_bytes!(f64, f32, i8, u8, i16, u16, i32, u32, i64, u64);
+
+impl Field for bool {
+    fn write(&self, w: &mut Writer) {
+        w.bool(*self);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError> {
+        r.bool("boolean")
+    }
+}
+
+impl Field for String {
+    fn write(&self, w: &mut Writer) {
+        w.str(self);
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError> {
+        r.str(usize::MAX >> 1, "string")
+    }
+}
+
+impl<T: Field> Field for Vec<T> {
+    fn write(&self, w: &mut Writer) {
+        w.u32(self.len() as u32);
+        self.iter().for_each(|v| v.write(w));
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError> {
+        let n = r.u32()? as usize;
+        // Each element takes at least one byte: a longer count is a corrupt blob.
+        if n > r.remaining() {
+            return Err(DecodeError(format!("serialized state announces {n} elements in {} bytes", r.remaining())));
+        }
+        (0..n).map(|_| T::read(r)).collect()
+    }
+}
+
+impl<T: Field + Copy + Default, const N: usize> Field for [T; N] {
+    fn write(&self, w: &mut Writer) {
+        self.iter().for_each(|v| v.write(w));
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError> {
+        let mut out = [T::default(); N];
+        for v in &mut out {
+            *v = T::read(r)?;
+        }
+        Ok(out)
+    }
+}
+
+impl<T: Field> Field for Option<T> {
+    fn write(&self, w: &mut Writer) {
+        w.bool(self.is_some());
+        if let Some(v) = self {
+            v.write(w);
+        }
+    }
+    fn read(r: &mut Reader<'_>) -> Result<Self, DecodeError> {
+        Ok(if r.bool("option")? { Some(T::read(r)?) } else { None })
+    }
+}
+
+/// Implements [`crate::Snapshot`] for a model whose whole state is the listed
+/// fields ([`Field`]s): saved by cloning the model, serialised field by field
+/// in the order listed. Every field that matters to the model's future must be
+/// listed (the others come back as their `Default` from a serialised state).
+///
+/// ```ignore
+/// fmukit::snapshot_fields!(Dahlquist { x, k });
+/// ```
+#[macro_export]
+macro_rules! snapshot_fields {
+    ($ty:ty { $($field:ident),* $(,)? }) => {
+        impl $crate::Snapshot for $ty {
+            type Saved = Self;
+            fn save(&self) -> Self {
+                self.clone()
+            }
+            fn restore(&mut self, saved: &Self) -> $crate::ModelResult {
+                *self = saved.clone();
+                Ok(())
+            }
+            fn encode(saved: &Self, w: &mut $crate::codec::Writer) {
+                $( $crate::codec::Field::write(&saved.$field, w); )*
+            }
+            fn decode(r: &mut $crate::codec::Reader<'_>) -> $crate::ModelResult<Self> {
+                let mut saved = <$ty as ::std::default::Default>::default();
+                $( saved.$field = $crate::codec::Field::read(r)?; )*
+                Ok(saved)
+            }
+        }
+    };
 }

@@ -136,3 +136,56 @@ impl<B: 'static> Description<B> {
         self.variables.by_value_reference(vr).filter(|v| v.editions.has_fmi2())
     }
 }
+
+/// The description `M` was registered with (built by its first registration).
+pub fn registered<M: crate::Model>() -> Result<&'static Description<M::Binding>, String> {
+    match M::INFO.cache.get() {
+        Some(Ok(description)) => Ok(description),
+        Some(Err(message)) => Err(message.clone()),
+        None => Err(format!("{} is not registered (fmukit::fmu::<…>().build())", M::INFO.model_identifier)),
+    }
+}
+
+/// The Float64 values of the variables `which` picks from `M`'s table, every
+/// element of each, through [`crate::Model::get`]: the default continuous
+/// states, derivatives and event indicators of [`crate::ModelExchange`].
+pub fn table_values<M: crate::Model>(
+    model: &mut M,
+    out: &mut [f64],
+    which: impl Fn(&'static Variables<M::Binding>) -> Vec<&'static Variable<M::Binding>>,
+) -> crate::ModelResult {
+    let description = registered::<M>()?;
+    let mut slots = out.iter_mut();
+    for variable in which(&description.variables) {
+        let n = crate::instance::extent(model, description, variable)?;
+        for element in 0..n {
+            let slot = slots.next().ok_or("internal error: too few places for the values")?;
+            *slot = match model.get(variable, element)? {
+                crate::Value::Real(v) => v,
+                crate::Value::Float32(v) => f64::from(v),
+                other => return Err(format!("{} is {}, not a float", variable.name, other.type_name())),
+            };
+        }
+    }
+    Ok(())
+}
+
+/// Sets the variables `which` picks to `values`, element by element, through
+/// [`crate::Model::set_batch`] (so that nothing changes on error).
+pub fn set_table_values<M: crate::Model>(
+    model: &mut M,
+    values: &[f64],
+    which: impl Fn(&'static Variables<M::Binding>) -> Vec<&'static Variable<M::Binding>>,
+) -> crate::ModelResult {
+    let description = registered::<M>()?;
+    let mut batch = Vec::with_capacity(values.len());
+    let mut values = values.iter();
+    for variable in which(&description.variables) {
+        let n = crate::instance::extent(model, description, variable)?;
+        for element in 0..n {
+            let value = *values.next().ok_or("internal error: too few values")?;
+            batch.push((variable, element, crate::Value::Real(value)));
+        }
+    }
+    model.set_batch(&batch)
+}

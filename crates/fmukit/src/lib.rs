@@ -27,55 +27,63 @@
 //!
 //! ## A model in a page
 //!
-//! The Dahlquist test equation `der(x) = -k x`, with Model Exchange and
-//! Co-Simulation by forward Euler (as the Reference FMUs' `Dahlquist`):
+//! The Dahlquist test equation `der(x) = -k x`, with Model Exchange,
+//! Co-Simulation by forward Euler and FMU states (the Reference FMUs'
+//! `Dahlquist`, as `reference/dahlquist` of fmukit's repository has it):
 //!
 //! ```
 //! use fmukit::prelude::*;
 //!
 //! #[derive(Clone, Copy, PartialEq, Eq, Debug)]
-//! enum V { Time, X, DerX, K }
+//! pub enum V {
+//!     Time,
+//!     X,
+//!     DerX,
+//!     K,
+//! }
 //!
-//! static INFO: ModelInfo<V> =
-//!     ModelInfo::new("Dahlquist", "This model implements the Dahlquist test equation", |t| {
-//!         t.time(V::Time);
-//!         t.state_output("x", 1.0, V::X).with_description("the only state");
-//!         t.derivative(1, "der(x)", V::DerX);
-//!         t.parameter("k", ValueType::Real, Start::Real(1.0), V::K);
-//!     })
-//!     .with_default_experiment(0.0, 10.0, 0.1);
+//! static INFO: ModelInfo<V> = ModelInfo::new("Dahlquist", "This model implements the Dahlquist test equation", |t| {
+//!     t.time(V::Time);
+//!     t.state_output("x", 1.0, V::X).with_description("the only state");
+//!     t.derivative(1, "der(x)", V::DerX);
+//!     t.parameter("k", ValueType::Real, Start::Real(1.0), V::K);
+//! })
+//! .with_default_experiment(0.0, 10.0, 0.1);
 //!
-//! #[derive(Clone, Default)]
-//! struct Dahlquist { time: f64, x: f64, k: f64 }
+//! #[derive(Clone, Debug, Default)]
+//! pub struct Dahlquist {
+//!     x: f64,
+//!     k: f64,
+//! }
 //!
 //! impl Model for Dahlquist {
 //!     type Binding = V;
-//!     fn info() -> &'static ModelInfo<V> { &INFO }
-//!     fn instantiate(_: &Context<'_>) -> ModelResult<Self> { Ok(Self::default()) }
+//!     const INFO: &'static ModelInfo<V> = &INFO;
 //!     fn get(&mut self, v: &Variable<V>, _: usize) -> ModelResult<Value<'_>> {
-//!         Ok(Value::Real(match v.binding { V::X => self.x, V::DerX => -self.k * self.x, V::K => self.k, V::Time => self.time }))
+//!         Ok(Value::Real(match v.binding {
+//!             V::X => self.x,
+//!             V::DerX => -self.k * self.x,
+//!             V::K => self.k,
+//!             V::Time => unreachable!("fmukit answers the time"),
+//!         }))
 //!     }
 //!     fn set(&mut self, v: &Variable<V>, _: usize, value: Value<'_>) -> ModelResult {
-//!         let Value::Real(x) = value else { return Err("not a Float64".into()) };
-//!         match v.binding { V::X => self.x = x, V::K => self.k = x, _ => return Err(format!("{} cannot be set", v.name)) }
+//!         match (v.binding, value) {
+//!             (V::X, Value::Real(x)) => self.x = x,
+//!             (V::K, Value::Real(k)) => self.k = k,
+//!             _ => return Err(format!("{} cannot be set", v.name)),
+//!         }
 //!         Ok(())
 //!     }
-//!     fn time(&self) -> f64 { self.time }
-//!     fn enter_initialization_mode(&mut self, start: f64, _: Option<f64>) -> ModelResult { self.time = start; Ok(()) }
 //! }
 //!
-//! impl ModelExchange for Dahlquist {
-//!     fn continuous_states(&mut self, x: &mut [f64]) -> ModelResult { x[0] = self.x; Ok(()) }
-//!     fn set_continuous_states(&mut self, x: &[f64]) -> ModelResult { self.x = x[0]; Ok(()) }
-//!     fn derivatives(&mut self, dx: &mut [f64]) -> ModelResult { dx[0] = -self.k * self.x; Ok(()) }
-//!     fn set_time(&mut self, t: f64) -> ModelResult { self.time = t; Ok(()) }
-//!     fn update_discrete_states(&mut self) -> ModelResult<EventUpdate> { Ok(EventUpdate::default()) }
-//! }
+//! impl ModelExchange for Dahlquist {}
 //!
-//! impl FixedStepSolver for Dahlquist { const STEP: f64 = 0.1; }
+//! fmukit::snapshot_fields!(Dahlquist { x, k });
 //!
-//! // In a cdylib crate: fmukit::export_fmus!(DAHLQUIST);
-//! static DAHLQUIST: Fmu = fmu::<Dahlquist>().model_exchange().co_simulation_by_solver().build();
+//! // In the model's cdylib crate, the one export line:
+//! // fmukit::export_fmus!(fmu::<Dahlquist>().model_exchange().co_simulation_by_solver(0.1).fmu_states().build());
+//! static DAHLQUIST: Fmu = fmu::<Dahlquist>().model_exchange().co_simulation_by_solver(0.1).fmu_states().build();
 //! # let fmus: &'static [Fmu] = Box::leak(Box::new([DAHLQUIST]));
 //! # Registry::new(fmus).check().unwrap();
 //! ```
@@ -101,8 +109,8 @@ pub use description::{CoSimulationAttributes, Description, Interfaces};
 pub use export::Export;
 pub use instance::{CallError, CallResult, Family, Interface, Options, Phase};
 pub use model::{
-    CoSimulation, Context, Derivatives, EventUpdate, FixedStepSolver, Model, ModelExchange, ModelResult,
-    ScheduledExecution, Snapshot, Value,
+    CoSimulation, Context, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
+    Value,
 };
 pub use registry::{fmu, DescriptionInfo, Fmu, FmuBuilder, Registry};
 pub use variables::{
@@ -115,8 +123,8 @@ pub use variables::{
 pub mod prelude {
     pub use crate::codec::{Reader, Writer};
     pub use crate::model::{
-        CoSimulation, Context, Derivatives, EventUpdate, FixedStepSolver, Model, ModelExchange, ModelResult,
-        ScheduledExecution, Snapshot, Value,
+        CoSimulation, Context, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution,
+        Snapshot, Value,
     };
     pub use crate::registry::{fmu, Fmu, Registry};
     pub use crate::variables::{

@@ -14,7 +14,6 @@
 //! | [`Model`] | the variables, start values, get and set, initialization, time | both editions |
 //! | [`CoSimulation`] | stepping to a communication point | `<CoSimulation>`, `fmi*DoStep` |
 //! | [`ModelExchange`] | continuous states, derivatives, nominals, event indicators, time and state events | `<ModelExchange>` |
-//! | [`FixedStepSolver`] | Co-Simulation of a Model Exchange model by fmukit's forward Euler with events, as the Reference FMUs step | `<CoSimulation fixedInternalStepSize>` |
 //! | [`ScheduledExecution`] | model partitions activated at clock ticks | `<ScheduledExecution>` (FMI 3.0) |
 //! | [`Derivatives`] | exact partial derivatives | `fmi*GetDirectionalDerivative`, `fmi3GetAdjointDerivative` |
 //! | [`Snapshot`] | FMU states, serialised portably | `fmi*Get/Set/SerializeFMUstate` |
@@ -130,25 +129,31 @@ pub struct Context<'a> {
 
 /// One FMU's model: its variables and their values.
 ///
-/// Life cycle, as fmukit drives it: [`Model::instantiate`] makes it, then
-/// every start value of the table is applied with [`Model::set`]; the importer
+/// Life cycle, as fmukit drives it: `Default` makes it, [`Model::instantiated`]
+/// tells it where it runs, then every start value of the table is applied
+/// with [`Model::set`]; the importer
 /// sets values ([`Model::set`], or [`Model::set_batch`] for several, which
 /// must change nothing when it fails), initializes
 /// ([`Model::enter_initialization_mode`], [`Model::exit_initialization_mode`]),
 /// reads values ([`Model::get`]) and steps through the capability traits.
 /// fmukit checks every call's state, every value's type, finiteness, range and
 /// enumeration item, and which variables may be set when, before the model
-/// sees it.
-pub trait Model: Sized + Clone + Send + 'static {
+/// sees it. fmukit keeps the time (the start time, the end of each step, the
+/// importer's `fmi*SetTime`); a model that needs it gets it through
+/// [`ModelExchange::set_time`] and [`CoSimulation::step_to`].
+pub trait Model: Sized + Default + Clone + Send + 'static {
     /// What a variable is to this model (an enum of its own): the table binds
     /// each variable to one, and [`Model::get`] / [`Model::set`] match on it.
     type Binding: Copy + PartialEq + Eq + std::fmt::Debug + Send + Sync + 'static;
 
     /// The model's description (a `static`): its identity and its table.
-    fn info() -> &'static ModelInfo<Self::Binding>;
+    const INFO: &'static ModelInfo<Self::Binding>;
 
-    /// A new instance (fmukit applies the table's start values to it next).
-    fn instantiate(context: &Context<'_>) -> ModelResult<Self>;
+    /// A new instance was made (`Default`) for `context`: where its
+    /// resources are, how it was instantiated. Before the start values.
+    fn instantiated(&mut self, _context: &Context<'_>) -> ModelResult {
+        Ok(())
+    }
 
     /// The value of `variable` (of element `element` of an array; 0 for a
     /// scalar). Independent variables (`time`) are answered by fmukit from
@@ -177,12 +182,11 @@ pub trait Model: Sized + Clone + Send + 'static {
         }
     }
 
-    /// The model time.
-    fn time(&self) -> f64;
-
     /// `fmi2SetupExperiment` + `fmi2EnterInitializationMode`, FMI 3.0
     /// `fmi3EnterInitializationMode`: the experiment starts at `start_time`.
-    fn enter_initialization_mode(&mut self, start_time: f64, stop_time: Option<f64>) -> ModelResult;
+    fn enter_initialization_mode(&mut self, _start_time: f64, _stop_time: Option<f64>) -> ModelResult {
+        Ok(())
+    }
 
     /// The end of initialization: compute what depends on the parameters;
     /// on error nothing changes and the instance stays in Initialization Mode.
@@ -215,8 +219,8 @@ pub trait CoSimulation: Model {
     /// names instants a step may stop at.
     const MIGHT_RETURN_EARLY: bool = false;
 
-    /// Advances to `end` (> time, finite); on error nothing changes.
-    fn step_to(&mut self, end: f64) -> ModelResult;
+    /// Advances from `now` to `end` (> now, finite); on error nothing changes.
+    fn step_to(&mut self, now: f64, end: f64) -> ModelResult;
 
     /// The next instant where something discrete happens (a sample), for
     /// early return and event mode.
@@ -230,22 +234,36 @@ pub trait CoSimulation: Model {
     }
 }
 
-/// Model Exchange: the importer integrates the continuous states.
+/// Model Exchange: the importer integrates the continuous states (and
+/// fmukit's solver does, for Co-Simulation by
+/// [`crate::FmuBuilder::co_simulation_by_solver`]).
+///
+/// The continuous states are the variables the table's `der()` variables
+/// name, in the order of those (an array: all its elements, row-major). By
+/// default fmukit reads and writes them, and reads the derivatives, through
+/// [`Model::get`] and [`Model::set`]; a model with a faster way overrides
+/// the three methods.
 pub trait ModelExchange: Model {
-    /// The continuous states, in the order of the table's `der()` variables
-    /// (an array state: all its elements, row-major).
-    fn continuous_states(&mut self, out: &mut [f64]) -> ModelResult;
+    /// The continuous states.
+    fn continuous_states(&mut self, out: &mut [f64]) -> ModelResult {
+        crate::description::table_values(self, out, |table| table.continuous_states())
+    }
 
     /// Sets the continuous states (finite, one per entry); on error nothing changes.
-    fn set_continuous_states(&mut self, x: &[f64]) -> ModelResult;
+    fn set_continuous_states(&mut self, x: &[f64]) -> ModelResult {
+        crate::description::set_table_values(self, x, |table| table.continuous_states())
+    }
 
-    /// The time derivatives of the continuous states.
-    fn derivatives(&mut self, out: &mut [f64]) -> ModelResult;
+    /// The time derivatives of the continuous states (at the last [`ModelExchange::set_time`]).
+    fn derivatives(&mut self, out: &mut [f64]) -> ModelResult {
+        crate::description::table_values(self, out, |table| table.derivatives().collect())
+    }
 
     /// The event indicators, in the order of the table's event indicators
-    /// (a sign change between two evaluations is a state event).
-    fn event_indicators(&mut self, _out: &mut [f64]) -> ModelResult {
-        Ok(())
+    /// (a sign change between two evaluations is a state event). Default: the
+    /// values of those variables, through [`Model::get`].
+    fn event_indicators(&mut self, out: &mut [f64]) -> ModelResult {
+        crate::description::table_values(self, out, |table| table.event_indicators().collect())
     }
 
     /// Typical magnitudes of the continuous states (default: the states'
@@ -255,12 +273,17 @@ pub trait ModelExchange: Model {
         Ok(())
     }
 
-    /// Sets the time (the integrator's, between events); on error nothing changes.
-    fn set_time(&mut self, time: f64) -> ModelResult;
+    /// The time moved (the integrator's, between events; fmukit's solver's
+    /// steps); on error nothing changes. Default: the model does not depend on time.
+    fn set_time(&mut self, _time: f64) -> ModelResult {
+        Ok(())
+    }
 
     /// In Event Mode: handles the events due now (time, state or step
-    /// events) and names the next time event.
-    fn update_discrete_states(&mut self) -> ModelResult<EventUpdate>;
+    /// events) and names the next time event. Default: nothing happens at events.
+    fn update_discrete_states(&mut self) -> ModelResult<EventUpdate> {
+        Ok(EventUpdate { next_event_time: self.next_event_time(), ..EventUpdate::default() })
+    }
 
     /// Into Continuous-Time Mode: the discrete states freeze until the next event.
     fn enter_continuous_time_mode(&mut self) -> ModelResult {
@@ -279,17 +302,6 @@ pub trait ModelExchange: Model {
     }
 }
 
-/// Co-Simulation of a Model Exchange model by fmukit's fixed-step forward
-/// Euler (the way the Reference FMUs step): each internal step of
-/// [`FixedStepSolver::STEP`] seconds integrates the derivatives, detects
-/// state events by the sign of the event indicators and time events by
-/// [`ModelExchange::next_event_time`], and handles them there with
-/// [`ModelExchange::update_discrete_states`].
-pub trait FixedStepSolver: ModelExchange {
-    /// The internal step (s): FMI 3.0 `fixedInternalStepSize`.
-    const STEP: f64;
-}
-
 /// Scheduled Execution (FMI 3.0 chapter 5): model partitions the importer
 /// activates at the ticks of input clocks.
 pub trait ScheduledExecution: Model {
@@ -297,7 +309,7 @@ pub trait ScheduledExecution: Model {
     /// (registration checks them against the table).
     fn partitions() -> &'static [Self::Binding];
 
-    /// Computes the partition of `clock` at its tick `time`.
+    /// Computes the partition of `clock` at its tick `time` (fmukit has checked it).
     fn activate_model_partition(&mut self, clock: &Variable<Self::Binding>, time: f64) -> ModelResult;
 
     /// `fmi3GetIntervalDecimal` of a clock whose interval is not constant
@@ -338,9 +350,6 @@ pub trait Snapshot: Model {
 
     /// Restores `saved`; on error nothing changes.
     fn restore(&mut self, saved: &Self::Saved) -> ModelResult;
-
-    /// The model time of a saved state.
-    fn saved_time(saved: &Self::Saved) -> f64;
 
     /// Writes `saved`'s bytes (fmukit adds the envelope).
     fn encode(saved: &Self::Saved, out: &mut crate::codec::Writer);

@@ -6,19 +6,16 @@
 //!
 //! ```
 //! # use fmukit::prelude::*;
-//! # #[derive(Clone)] struct Nothing;
+//! # #[derive(Clone, Default)] struct Nothing;
 //! # #[derive(Clone, Copy, PartialEq, Eq, Debug)] enum V { Time }
 //! # static INFO: ModelInfo<V> = ModelInfo::new("Nothing", "Does nothing", |t| { t.time(V::Time); });
 //! # impl Model for Nothing {
 //! #     type Binding = V;
-//! #     fn info() -> &'static ModelInfo<V> { &INFO }
-//! #     fn instantiate(_: &Context<'_>) -> ModelResult<Self> { Ok(Nothing) }
+//! #     const INFO: &'static ModelInfo<V> = &INFO;
 //! #     fn get(&mut self, _: &Variable<V>, _: usize) -> ModelResult<Value<'_>> { Err("none".into()) }
 //! #     fn set(&mut self, _: &Variable<V>, _: usize, _: Value<'_>) -> ModelResult { Err("none".into()) }
-//! #     fn time(&self) -> f64 { 0.0 }
-//! #     fn enter_initialization_mode(&mut self, _: f64, _: Option<f64>) -> ModelResult { Ok(()) }
 //! # }
-//! # impl CoSimulation for Nothing { fn step_to(&mut self, _: f64) -> ModelResult { Ok(()) } }
+//! # impl CoSimulation for Nothing { fn step_to(&mut self, _: f64, _: f64) -> ModelResult { Ok(()) } }
 //! static FMUS: [Fmu; 1] = [fmu::<Nothing>().co_simulation().build()];
 //! Registry::new(&FMUS).check().unwrap();
 //! ```
@@ -30,7 +27,7 @@ use crate::component::AnyInstance;
 use crate::description::{Description, Interfaces};
 use crate::instance::{CallError, Instance, Options};
 use crate::logging::Logger;
-use crate::model::{CoSimulation, Derivatives, FixedStepSolver, Model, ModelExchange, ScheduledExecution, Snapshot};
+use crate::model::{CoSimulation, Derivatives, Model, ModelExchange, ScheduledExecution, Snapshot};
 use crate::slots::{
     Caps, CoSimulationSlot, DerivativesSlot, ModelExchangeSlot, Off, On, ScheduledSlot, SnapshotSlot, Solver,
 };
@@ -138,15 +135,16 @@ impl<B: Copy + PartialEq + Send + Sync + 'static> DescriptionInfo for Descriptio
     }
 }
 
-type Describe = fn(bool, bool) -> Result<&'static dyn DescriptionInfo, String>;
+type Describe = fn(bool, bool, f64) -> Result<&'static dyn DescriptionInfo, String>;
 type Instantiate =
-    fn(bool, bool, Logger, Options, Option<PathBuf>, &str) -> Result<Box<dyn AnyInstance>, (Logger, CallError)>;
+    fn(bool, bool, f64, Logger, Options, Option<PathBuf>, &str) -> Result<Box<dyn AnyInstance>, (Logger, CallError)>;
 
 /// One registered FMU: its description and how to make an instance of it.
 #[derive(Clone, Copy)]
 pub struct Fmu {
     fmi2: bool,
     fmi3: bool,
+    solver_step: f64,
     describe: Describe,
     instantiate: Instantiate,
 }
@@ -154,7 +152,7 @@ pub struct Fmu {
 impl Fmu {
     /// The FMU's description, built and checked at the first call.
     pub fn description(&self) -> Result<&'static dyn DescriptionInfo, String> {
-        (self.describe)(self.fmi2, self.fmi3)
+        (self.describe)(self.fmi2, self.fmi3, self.solver_step)
     }
 
     /// The FMU's identity in `edition` ("" if it has none there, or its description fails).
@@ -173,20 +171,22 @@ impl Fmu {
         resources: Option<PathBuf>,
         instance_name: &str,
     ) -> Result<Box<dyn AnyInstance>, (Logger, CallError)> {
-        (self.instantiate)(self.fmi2, self.fmi3, logger, options, resources, instance_name)
+        (self.instantiate)(self.fmi2, self.fmi3, self.solver_step, logger, options, resources, instance_name)
     }
 }
 
 /// Starts the registration of the model `M`: chain the capabilities it
 /// offers, then [`FmuBuilder::build`].
 pub const fn fmu<M: Model>() -> FmuBuilder<M, Off, Off, Off, Off, Off> {
-    FmuBuilder { fmi2: true, fmi3: true, kind: PhantomData }
+    FmuBuilder { fmi2: true, fmi3: true, solver_step: 0.0, kind: PhantomData }
 }
 
 /// An FMU being registered: the model `M` and its slots.
 pub struct FmuBuilder<M, Cs, Me, Se, Dd, St> {
     fmi2: bool,
     fmi3: bool,
+    /// The internal step of fmukit's solver (Co-Simulation by the solver).
+    solver_step: f64,
     #[allow(clippy::type_complexity)]
     kind: PhantomData<fn() -> (M, Cs, Me, Se, Dd, St)>,
 }
@@ -197,15 +197,16 @@ impl<M: Model, Me, Se, Dd, St> FmuBuilder<M, Off, Me, Se, Dd, St> {
     where
         M: CoSimulation,
     {
-        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, kind: PhantomData }
+        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, solver_step: self.solver_step, kind: PhantomData }
     }
 
-    /// Co-Simulation by fmukit's fixed-step solver over the model's Model Exchange.
-    pub const fn co_simulation_by_solver(self) -> FmuBuilder<M, Solver, Me, Se, Dd, St>
+    /// Co-Simulation by fmukit's fixed-step forward Euler over the model's
+    /// Model Exchange ([`crate::solver`]), with internal steps of `step` seconds.
+    pub const fn co_simulation_by_solver(self, step: f64) -> FmuBuilder<M, Solver, Me, Se, Dd, St>
     where
-        M: FixedStepSolver,
+        M: ModelExchange,
     {
-        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, kind: PhantomData }
+        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, solver_step: step, kind: PhantomData }
     }
 }
 
@@ -214,7 +215,7 @@ impl<M: Model, Cs, Se, Dd, St> FmuBuilder<M, Cs, Off, Se, Dd, St> {
     where
         M: ModelExchange,
     {
-        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, kind: PhantomData }
+        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, solver_step: self.solver_step, kind: PhantomData }
     }
 }
 
@@ -224,7 +225,7 @@ impl<M: Model, Cs, Me, Dd, St> FmuBuilder<M, Cs, Me, Off, Dd, St> {
     where
         M: ScheduledExecution,
     {
-        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, kind: PhantomData }
+        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, solver_step: self.solver_step, kind: PhantomData }
     }
 }
 
@@ -233,7 +234,7 @@ impl<M: Model, Cs, Me, Se, St> FmuBuilder<M, Cs, Me, Se, Off, St> {
     where
         M: Derivatives,
     {
-        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, kind: PhantomData }
+        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, solver_step: self.solver_step, kind: PhantomData }
     }
 }
 
@@ -242,7 +243,7 @@ impl<M: Model, Cs, Me, Se, Dd> FmuBuilder<M, Cs, Me, Se, Dd, Off> {
     where
         M: Snapshot,
     {
-        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, kind: PhantomData }
+        FmuBuilder { fmi2: self.fmi2, fmi3: self.fmi3, solver_step: self.solver_step, kind: PhantomData }
     }
 }
 
@@ -271,13 +272,14 @@ where
         Fmu {
             fmi2: self.fmi2,
             fmi3: self.fmi3,
+            solver_step: self.solver_step,
             describe: describe::<M, Cs, Me, Se, Dd, St>,
             instantiate: instantiate::<M, Cs, Me, Se, Dd, St>,
         }
     }
 }
 
-fn interfaces<M, Cs, Me, Se, Dd, St>(fmi2: bool, fmi3: bool) -> Interfaces
+fn interfaces<M, Cs, Me, Se, Dd, St>(fmi2: bool, fmi3: bool, solver_step: f64) -> Interfaces
 where
     M: Model,
     Cs: CoSimulationSlot<M>,
@@ -287,7 +289,10 @@ where
     St: SnapshotSlot<M>,
 {
     let co_simulation = Cs::ATTRIBUTES.map(|mut attributes| {
-        attributes.variable_step_size &= M::info().variable_step_size;
+        attributes.variable_step_size &= M::INFO.variable_step_size;
+        if attributes.fixed_internal_step.is_none() && solver_step > 0.0 {
+            attributes.fixed_internal_step = Some(solver_step);
+        }
         attributes
     });
     Interfaces {
@@ -301,7 +306,11 @@ where
     }
 }
 
-fn describe<M, Cs, Me, Se, Dd, St>(fmi2: bool, fmi3: bool) -> Result<&'static dyn DescriptionInfo, String>
+fn describe<M, Cs, Me, Se, Dd, St>(
+    fmi2: bool,
+    fmi3: bool,
+    solver_step: f64,
+) -> Result<&'static dyn DescriptionInfo, String>
 where
     M: Model,
     Cs: CoSimulationSlot<M>,
@@ -310,7 +319,7 @@ where
     Dd: DerivativesSlot<M>,
     St: SnapshotSlot<M>,
 {
-    let description = Description::of(M::info(), interfaces::<M, Cs, Me, Se, Dd, St>(fmi2, fmi3))?;
+    let description = Description::of(M::INFO, interfaces::<M, Cs, Me, Se, Dd, St>(fmi2, fmi3, solver_step))?;
     check_partitions::<M>(description, Se::partitions())
         .map_err(|e| format!("{}: {e}", description.model_identifier()))?;
     Ok(description)
@@ -342,6 +351,7 @@ fn check_partitions<M: Model>(description: &Description<M::Binding>, partitions:
 fn instantiate<M, Cs, Me, Se, Dd, St>(
     fmi2: bool,
     fmi3: bool,
+    solver_step: f64,
     logger: Logger,
     options: Options,
     resources: Option<PathBuf>,
@@ -355,7 +365,7 @@ where
     Dd: DerivativesSlot<M>,
     St: SnapshotSlot<M>,
 {
-    let description = match Description::of(M::info(), interfaces::<M, Cs, Me, Se, Dd, St>(fmi2, fmi3)) {
+    let description = match Description::of(M::INFO, interfaces::<M, Cs, Me, Se, Dd, St>(fmi2, fmi3, solver_step)) {
         Ok(d) => d,
         Err(e) => return Err((logger, CallError::error(e))),
     };

@@ -10,8 +10,7 @@ use std::marker::PhantomData;
 use crate::codec::{Reader, Writer};
 use crate::description::CoSimulationAttributes;
 use crate::model::{
-    CoSimulation, Derivatives, EventUpdate, FixedStepSolver, Model, ModelExchange, ModelResult, ScheduledExecution,
-    Snapshot,
+    CoSimulation, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
 };
 use crate::variables::Variable;
 
@@ -39,8 +38,8 @@ pub trait CoSimulationSlot<M: Model>: 'static {
     /// event needs handling there.
     fn step(model: &mut M, state: &mut Self::State, current: f64, h: f64, options: StepOptions)
         -> ModelResult<Stepped>;
-    /// Where the next step must begin.
-    fn current_time(model: &M, state: &Self::State) -> f64;
+    /// Where the next step must begin, the instance's time being `time`.
+    fn current_time(state: &Self::State, time: f64) -> f64;
     /// FMI 3.0 Event Mode in Co-Simulation: handles what is due now.
     fn update_discrete_states(model: &mut M, state: &mut Self::State) -> ModelResult<EventUpdate>;
     fn encode_state(state: &Self::State, w: &mut Writer);
@@ -76,8 +75,8 @@ impl<M: Model> CoSimulationSlot<M> for Off {
     fn step(_: &mut M, _: &mut (), _: f64, _: f64, _: StepOptions) -> ModelResult<Stepped> {
         not_offered("Co-Simulation")
     }
-    fn current_time(model: &M, _: &()) -> f64 {
-        model.time()
+    fn current_time(_: &(), time: f64) -> f64 {
+        time
     }
     fn update_discrete_states(_: &mut M, _: &mut ()) -> ModelResult<EventUpdate> {
         not_offered("Co-Simulation")
@@ -114,25 +113,25 @@ impl<M: CoSimulation> CoSimulationSlot<M> for On {
         Ok(())
     }
     #[inline(always)]
-    fn step(model: &mut M, _: &mut (), _current: f64, h: f64, options: StepOptions) -> ModelResult<Stepped> {
-        let now = model.time();
-        let end = _current + h;
+    fn step(model: &mut M, _: &mut (), now: f64, h: f64, options: StepOptions) -> ModelResult<Stepped> {
+        let end = now + h;
         let sample = if options.early_return_allowed {
             model.next_event_time().filter(|&t| t > now && t < end && !same_instant(t, end))
         } else {
             None
         };
-        model.step_to(sample.unwrap_or(end))?;
+        let reached = sample.unwrap_or(end);
+        model.step_to(now, reached)?;
         Ok(Stepped {
             early_return: sample.is_some(),
             event_handling_needed: sample.is_some() && options.event_mode_used,
             terminate_simulation: false,
-            time: model.time(),
+            time: reached,
         })
     }
     #[inline]
-    fn current_time(model: &M, _: &()) -> f64 {
-        model.time()
+    fn current_time(_: &(), time: f64) -> f64 {
+        time
     }
     fn update_discrete_states(model: &mut M, _: &mut ()) -> ModelResult<EventUpdate> {
         model.update_discrete_states()
@@ -314,7 +313,6 @@ pub trait SnapshotSlot<M: Model>: 'static {
     type Saved: Clone + Send + 'static;
     fn save(model: &M) -> ModelResult<Self::Saved>;
     fn restore(model: &mut M, saved: &Self::Saved) -> ModelResult;
-    fn saved_time(saved: &Self::Saved) -> f64;
     fn encode(saved: &Self::Saved, w: &mut Writer);
     fn decode(r: &mut Reader<'_>) -> ModelResult<Self::Saved>;
 }
@@ -327,9 +325,6 @@ impl<M: Model> SnapshotSlot<M> for Off {
     }
     fn restore(_: &mut M, _: &()) -> ModelResult {
         not_offered("FMU states (canGetAndSetFMUstate = false)")
-    }
-    fn saved_time(_: &()) -> f64 {
-        0.0
     }
     fn encode(_: &(), _: &mut Writer) {}
     fn decode(_: &mut Reader<'_>) -> ModelResult<()> {
@@ -345,9 +340,6 @@ impl<M: Snapshot> SnapshotSlot<M> for On {
     }
     fn restore(model: &mut M, saved: &M::Saved) -> ModelResult {
         model.restore(saved)
-    }
-    fn saved_time(saved: &M::Saved) -> f64 {
-        M::saved_time(saved)
     }
     fn encode(saved: &M::Saved, w: &mut Writer) {
         M::encode(saved, w)
@@ -384,7 +376,3 @@ where
     type Dd = Dd;
     type St = St;
 }
-
-/// The requirement of the [`Solver`] slot: fmukit steps the model's Model Exchange.
-pub trait SolverModel: FixedStepSolver {}
-impl<M: FixedStepSolver> SolverModel for M {}

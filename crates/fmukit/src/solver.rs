@@ -1,6 +1,7 @@
 //! Co-Simulation of a Model Exchange model by a fixed-step forward Euler
 //! solver with events: how the Reference FMUs step their models, so that a
-//! model written for Model Exchange gets Co-Simulation with one line.
+//! model written for Model Exchange gets Co-Simulation with one registration
+//! (`fmu::<M>().co_simulation_by_solver(step)`).
 //!
 //! One internal step of `h = STEP` from `t_n = t_0 + n·h`:
 //!
@@ -24,7 +25,7 @@
 
 use crate::codec::{Reader, Writer};
 use crate::description::CoSimulationAttributes;
-use crate::model::{EventUpdate, FixedStepSolver, ModelResult};
+use crate::model::{EventUpdate, ModelExchange, ModelResult};
 use crate::slots::{CoSimulationSlot, Solver, StepOptions, Stepped};
 use crate::Edition;
 
@@ -44,6 +45,8 @@ pub struct SolverState {
     pub steps: u64,
     /// Where the next communication step must begin.
     pub next_communication_point: f64,
+    /// The internal step (the model's `STEP`).
+    pub step: f64,
     /// The event indicators after the last internal step.
     pub indicators: Vec<f64>,
     /// Continuous states and derivatives (scratch, sized at the start).
@@ -52,24 +55,35 @@ pub struct SolverState {
     pub(crate) z: Vec<f64>,
 }
 
+impl SolverState {
+    /// The time of the last internal step: t_0 + n·h (n·h, not a sum of h's).
+    pub fn time(&self) -> f64 {
+        self.start_time + self.steps as f64 * self.step
+    }
+}
+
 /// How many continuous states and event indicators the solver integrates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sizes {
     pub states: usize,
     pub indicators: usize,
+    /// The internal step (s): the registration's.
+    pub step: f64,
 }
 
-impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
+impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
     const ATTRIBUTES: Option<CoSimulationAttributes> = Some(CoSimulationAttributes {
         variable_step_size: true,
         has_event_mode: true,
         might_return_early: true,
-        fixed_internal_step: Some(M::STEP),
+        // The registration's step (`co_simulation_by_solver(step)`).
+        fixed_internal_step: None,
     });
     type State = SolverState;
 
     fn initialize(model: &mut M, state: &mut SolverState, start_time: f64, sizes: Sizes) -> ModelResult {
         state.start_time = start_time;
+        state.step = sizes.step;
         state.steps = 0;
         state.next_communication_point = start_time;
         state.x = vec![0.0; sizes.states];
@@ -98,7 +112,7 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
         let mut terminate = false;
         let mut reached;
         loop {
-            let next_step_time = model.time() + M::STEP;
+            let next_step_time = state.time() + state.step;
             reached = next_step_time > next_communication_point && !is_close(next_step_time, next_communication_point);
             if reached || (event_pending && options.early_return_allowed) {
                 break;
@@ -125,16 +139,16 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
                 break;
             }
         }
-        state.next_communication_point = if reached { next_communication_point } else { model.time() };
+        state.next_communication_point = if reached { next_communication_point } else { state.time() };
         Ok(Stepped {
             early_return: options.early_return_allowed && !reached,
             event_handling_needed: event_pending,
             terminate_simulation: terminate,
-            time: model.time(),
+            time: state.time(),
         })
     }
 
-    fn current_time(_: &M, state: &SolverState) -> f64 {
+    fn current_time(state: &SolverState, _: f64) -> f64 {
         state.next_communication_point
     }
 
@@ -143,6 +157,7 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
     }
 
     fn encode_state(state: &SolverState, w: &mut Writer) {
+        w.f64(state.step);
         w.f64(state.start_time);
         w.u64(state.steps);
         w.f64(state.next_communication_point);
@@ -152,6 +167,10 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
     }
 
     fn decode_state(r: &mut Reader<'_>) -> ModelResult<SolverState> {
+        let step = r.finite("the solver's step")?;
+        if step <= 0.0 {
+            return Err(format!("serialized state has a solver step of {step}"));
+        }
         let start_time = r.finite("the solver's start time")?;
         let steps = r.u64()?;
         let next_communication_point = r.finite("the next communication point")?;
@@ -165,6 +184,7 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
             return Err(format!("serialized state has {states} continuous states"));
         }
         Ok(SolverState {
+            step,
             start_time,
             steps,
             next_communication_point,
@@ -177,17 +197,17 @@ impl<M: FixedStepSolver> CoSimulationSlot<M> for Solver {
 }
 
 /// One internal step; whether a state or time event occurred in it.
-fn euler_step<M: FixedStepSolver>(model: &mut M, state: &mut SolverState) -> ModelResult<bool> {
+fn euler_step<M: ModelExchange>(model: &mut M, state: &mut SolverState) -> ModelResult<bool> {
     if !state.x.is_empty() {
         model.continuous_states(&mut state.x)?;
         model.derivatives(&mut state.dx)?;
         for (x, dx) in state.x.iter_mut().zip(&state.dx) {
-            *x += M::STEP * dx;
+            *x += state.step * dx;
         }
         model.set_continuous_states(&state.x)?;
     }
     state.steps += 1;
-    let time = state.start_time + state.steps as f64 * M::STEP;
+    let time = state.time();
     model.set_time(time)?;
     let mut state_event = false;
     if !state.indicators.is_empty() {

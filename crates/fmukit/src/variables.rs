@@ -725,6 +725,10 @@ impl<B: 'static> Variables<B> {
 
     /// The continuous states: the variables some `der()` names, in derivative order.
     pub fn continuous_states(&self) -> Vec<&Variable<B>> {
+        self.continuous_states_inner()
+    }
+
+    fn continuous_states_inner(&self) -> Vec<&Variable<B>> {
         self.derivatives().filter_map(|v| v.derivative_of).filter_map(|vr| self.by_value_reference(vr)).collect()
     }
 

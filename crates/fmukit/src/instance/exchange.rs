@@ -71,7 +71,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
 
     /// The solver's sizes (continuous states and event indicators).
     pub(crate) fn sizes(&mut self) -> CallResult<crate::solver::Sizes> {
-        Ok(crate::solver::Sizes { states: self.n_continuous_states()?, indicators: self.n_event_indicators()? })
+        let step = self.description.interfaces.co_simulation.and_then(|cs| cs.fixed_internal_step).unwrap_or(0.0);
+        Ok(crate::solver::Sizes { states: self.n_continuous_states()?, indicators: self.n_event_indicators()?, step })
     }
 
     /// Checks that an importer's array has exactly the model's `nx` entries.
@@ -155,7 +156,9 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         if !time.is_finite() {
             return Err(CallError::error(format!("time = {time} is not finite")));
         }
-        Ok(C::Me::set_time(&mut self.model, time)?)
+        C::Me::set_time(&mut self.model, time)?;
+        self.time = time;
+        Ok(())
     }
 
     #[inline]

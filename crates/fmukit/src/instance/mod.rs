@@ -23,6 +23,19 @@ pub use state::{SavedState, StateHandle, StateStore};
 pub use stepping::StepOutcome;
 pub use values::{ElementRef, Family};
 
+/// The number of elements of `variable` (1 for a scalar), its extents
+/// from the current values of the structural parameters.
+pub fn extent<M: Model>(
+    model: &mut M,
+    description: &Description<M::Binding>,
+    variable: &Variable<M::Binding>,
+) -> Result<usize, String> {
+    if !variable.is_array() {
+        return Ok(1);
+    }
+    values::extent_of(model, description, variable).map_err(|e| e.message)
+}
+
 use crate::description::Description;
 use crate::logging::Logger;
 use crate::model::{Context, Model, Value};
@@ -198,6 +211,8 @@ pub struct Instance<M: Model, C: Capabilities<M>> {
     pub(crate) reconfigured_from: Phase,
     pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
+    /// The model time: fmukit's (the start time, each step's end, the importer's `fmi*SetTime`).
+    pub(crate) time: f64,
     pub(crate) description: &'static Description<M::Binding>,
     pub(crate) model: M,
     /// fmukit's own stepping state, when it steps the model (Co-Simulation by its solver).
@@ -234,6 +249,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             reconfigured_from: Phase::Instantiated,
             start_time: 0.0,
             stop_time: None,
+            time: 0.0,
             description,
             model,
             solver: Default::default(),
@@ -331,6 +347,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
+        self.time = start_time;
         self.logger.log(Status::Ok, || format!("startTime = {start_time}, stopTime = {stop_time:?}"));
         Ok(())
     }
@@ -338,6 +355,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     pub fn enter_initialization_mode(&mut self) -> CallResult {
         self.require("EnterInitializationMode", allowed::ENTER_INITIALIZATION)?;
         self.model.enter_initialization_mode(self.start_time, self.stop_time)?;
+        self.time = self.start_time;
         self.phase = Phase::InitializationMode;
         self.logger.log(Status::Ok, || "entered initialization mode".into());
         Ok(())
@@ -388,6 +406,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.phase = Phase::Instantiated;
         self.start_time = 0.0;
         self.stop_time = None;
+        self.time = 0.0;
         self.solver = Default::default();
         self.activations.clear();
         self.logger.log(Status::Ok, || "reset to the start values".into());
@@ -397,7 +416,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     /// The model time.
     #[inline]
     pub fn time(&self) -> f64 {
-        self.model.time()
+        self.time
     }
 
     /// FMI 3.0 `fmi3EnterConfigurationMode`: from Instantiated into
@@ -451,7 +470,8 @@ fn fresh_model<M: Model>(
     instance_name: &str,
 ) -> CallResult<M> {
     let context = Context { resources, instance_name, interface: options.interface, edition: options.edition };
-    let mut model = M::instantiate(&context)?;
+    let mut model = M::default();
+    model.instantiated(&context)?;
     apply_start_values(&mut model, description)?;
     Ok(model)
 }

@@ -22,6 +22,7 @@ pub struct SavedState<M: Model, C: Capabilities<M>> {
     pub phase: Phase,
     pub start_time: f64,
     pub stop_time: Option<f64>,
+    pub time: f64,
     pub solver: <C::Cs as CoSimulationSlot<M>>::State,
     pub activations: Vec<Activation>,
     pub model: <C::St as SnapshotSlot<M>>::Saved,
@@ -34,6 +35,7 @@ impl<M: Model, C: Capabilities<M>> Clone for SavedState<M, C> {
             phase: self.phase,
             start_time: self.start_time,
             stop_time: self.stop_time,
+            time: self.time,
             solver: self.solver.clone(),
             activations: self.activations.clone(),
             model: self.model.clone(),
@@ -42,7 +44,7 @@ impl<M: Model, C: Capabilities<M>> Clone for SavedState<M, C> {
 }
 
 /// Length of fmukit's own data inside a blob, before the solver's.
-const INSTANCE_BYTES: usize = 18;
+const INSTANCE_BYTES: usize = 26;
 
 impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     fn require_fmu_states(&self, function: &str) -> CallResult {
@@ -61,6 +63,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             phase: self.phase,
             start_time: self.start_time,
             stop_time: self.stop_time,
+            time: self.time,
             solver: self.solver.clone(),
             activations: self.activations.clone(),
             model: C::St::save(&self.model)?,
@@ -80,6 +83,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.phase = saved.phase;
         self.start_time = saved.start_time;
         self.stop_time = saved.stop_time;
+        self.time = saved.time;
         self.solver = saved.solver.clone();
         self.activations = saved.activations.clone();
         Ok(())
@@ -126,6 +130,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         caller.f64(saved.start_time);
         caller.bool(saved.stop_time.is_some());
         caller.f64(saved.stop_time.unwrap_or(0.0));
+        caller.f64(saved.time);
         C::Cs::encode_state(&saved.solver, &mut caller);
         if self.options.interface == Interface::ScheduledExecution {
             caller.u32(saved.activations.len() as u32);
@@ -155,6 +160,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         let stop_defined = r.bool("stop time").map_err(|_| bad())?;
         let stop = r.f64().map_err(|_| bad())?;
         let stop_time = stop_defined.then_some(stop);
+        let time = r.f64().map_err(|_| bad())?;
         let solver = C::Cs::decode_state(&mut r)?;
         let mut activations = Vec::new();
         if self.options.interface == Interface::ScheduledExecution {
@@ -179,10 +185,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         }
         let model = C::St::decode(&mut payload)?;
         payload.finish().map_err(|e| CallError::error(e.0))?;
-        if C::St::saved_time(&model) < start_time {
+        if !time.is_finite() || time < start_time {
             return Err(CallError::error("serialized state is inconsistent: its time precedes its start time"));
         }
-        let saved = SavedState { phase, start_time, stop_time, solver, activations, model };
+        let saved = SavedState { phase, start_time, stop_time, time, solver, activations, model };
         self.states.store(slot, saved)
     }
 }

@@ -56,7 +56,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.check_step(current, h)?;
         let options =
             StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
-        let stepped = C::Cs::step(&mut self.model, &mut self.solver, current, h, options)?;
+        let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
+        self.time = stepped.time;
         if stepped.terminate_simulation {
             return Err(CallError {
                 status: crate::Status::Discard,
@@ -76,7 +77,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             event_mode_used: self.options.event_mode_used,
             edition: self.options.edition,
         };
-        let stepped = C::Cs::step(&mut self.model, &mut self.solver, current, h, options)?;
+        let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
+        self.time = stepped.time;
         Ok(StepOutcome {
             early_return: stepped.early_return,
             event_handling_needed: stepped.event_handling_needed,
@@ -97,7 +99,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         if !(h > 0.0 && h < f64::INFINITY && current.is_finite()) {
             return Err(bad_step_arguments(current, h));
         }
-        let now = C::Cs::current_time(&self.model, &self.solver);
+        let now = C::Cs::current_time(&self.solver, self.time);
         if (current - now).abs() > TIME_TOLERANCE * (now.abs() + h) {
             return Err(not_current_time(current, now, self.options.edition));
         }
