@@ -13,7 +13,6 @@ use heli_fmu::control::weights::{BRYSON_Q_DIAG, BRYSON_R_DIAG};
 use heli_fmu::description::helicopter;
 use heli_fmu::description::Causality;
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::fmi3::exports::*;
 use heli_fmu::fmi3::stepping::fmi3DoStep;
 use heli_fmu::model::{FlightCondition, Plant, Variant};

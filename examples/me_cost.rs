@@ -19,7 +19,6 @@
 mod callbacks;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::sim::{Config, Simulation};
 use nalgebra::SVector;
 use std::alloc::{GlobalAlloc, Layout, System};

@@ -7,7 +7,6 @@ mod callbacks;
 use heli_fmu::control::discretize::Discretization;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::sim::{Config, Simulation};
 use nalgebra::SVector;
 use std::ffi::CString;

@@ -13,7 +13,6 @@ mod callbacks;
 use heli_fmu::control::discretize::Discretization;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::fmi3::exports::*;
 use heli_fmu::fmi3::stepping::fmi3DoStep;
 use heli_fmu::fmi3::types::Fmi3Instance;

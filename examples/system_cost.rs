@@ -11,7 +11,6 @@
 mod callbacks;
 use heli_fmu::description::{self, Description};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::ssp::Value;
 use heli_fmu::system::{self, CONTROLLER, PLANT, STEP, TURBULENCE};
 use std::ffi::CString;

@@ -25,7 +25,7 @@ mod main_job;
 
 use std::path::{Path, PathBuf};
 
-use heli_fmu::package::{Edition, Platform};
+use heli_fmu::package::{Edition, Libraries, Platform};
 
 fn main() {
     let result = cli::dispatch();
@@ -73,13 +73,50 @@ fn shared_library() -> Result<PathBuf, String> {
     })
 }
 
+/// The library of this build, for the platform it was built for.
+fn host_binary() -> Result<Libraries, String> {
+    Platform::host().ok_or_else(|| {
+        format!(
+            "this build is for {}-{}, which has no FMI 2.0 platform folder (linux64, win64, darwin64)",
+            std::env::consts::OS,
+            std::env::consts::ARCH
+        )
+    })?;
+    Ok(Libraries::host(&shared_library()?))
+}
+
+/// The libraries of a release, `DIR/<platform>/<cargo's file name>`: linux64,
+/// win64 and darwin64 (universal) must exist; the thin macOS slices in
+/// `DIR/x86_64-darwin/` and `DIR/aarch64-darwin/` fill FMI 3.0's two macOS
+/// folders where they were built.
+fn platform_binaries(dir: &Path) -> Result<Libraries, String> {
+    let libraries = Libraries::from_folder(dir, heli_fmu::package::LIBRARY);
+    let missing: Vec<String> = [
+        (Platform::Linux64, &libraries.linux64),
+        (Platform::Win64, &libraries.win64),
+        (Platform::Darwin64, &libraries.darwin_universal),
+    ]
+    .into_iter()
+    .filter(|(_, found)| found.is_none())
+    .map(|(p, _)| dir.join(p.folder()).join(heli_fmu::package::cargo_library_name(p)).display().to_string())
+    .collect();
+    if !missing.is_empty() {
+        return Err(format!(
+            "--platforms {}: missing {} (scripts/release.sh builds them)",
+            dir.display(),
+            missing.join(", ")
+        ));
+    }
+    Ok(libraries)
+}
+
 /// `package [--platforms DIR]`: the host library, or the three of a release in `DIR`.
 fn package_command(platforms: Option<&Path>) -> Result<(), String> {
-    let binaries = match platforms {
+    let libraries = match platforms {
         None => host_binary()?,
         Some(dir) => platform_binaries(dir)?,
     };
-    let fmus = package(&binaries)?;
+    let fmus = package(&libraries)?;
     fmus.iter().for_each(|fmu| println!("wrote {}", fmu.display()));
     Ok(())
 }
@@ -89,48 +126,20 @@ fn package_host() -> Result<Vec<PathBuf>, String> {
     package(&host_binary()?)
 }
 
-/// The library of this build, for the platform it was built for.
-fn host_binary() -> Result<Vec<(Platform, PathBuf)>, String> {
-    let platform = Platform::host().ok_or_else(|| {
-        format!(
-            "this build is for {}-{}, which has no FMI 2.0 platform folder (linux64, win64, darwin64)",
-            std::env::consts::OS,
-            std::env::consts::ARCH
-        )
-    })?;
-    Ok(vec![(platform, shared_library()?)])
-}
-
-/// The three libraries of a release, `DIR/<platform>/<cargo's file name>`; all must exist.
-fn platform_binaries(dir: &Path) -> Result<Vec<(Platform, PathBuf)>, String> {
-    let binaries: Vec<_> =
-        Platform::ALL.iter().map(|&p| (p, dir.join(p.folder()).join(p.cargo_library_name()))).collect();
-    let missing: Vec<String> =
-        binaries.iter().filter(|(_, path)| !path.is_file()).map(|(_, path)| path.display().to_string()).collect();
-    if !missing.is_empty() {
-        return Err(format!(
-            "--platforms {}: missing {} (scripts/release.sh builds them)",
-            dir.display(),
-            missing.join(", ")
-        ));
-    }
-    Ok(binaries)
-}
-
 /// Writes `target/fmu/<modelIdentifier>.fmu` (FMI 2.0) and
 /// `target/fmu/fmi3/<modelIdentifier>.fmu` (FMI 3.0) for every FMU, with
-/// `binaries` (platform, library; the same library serves both editions), and
-/// the system `target/fmu/HelicopterSystem.ssp`, and returns their paths, the
-/// FMI 2.0 `Helicopter.fmu` first.
-fn package(binaries: &[(Platform, PathBuf)]) -> Result<Vec<PathBuf>, String> {
-    let binaries: Vec<(Platform, &Path)> = binaries.iter().map(|(p, path)| (*p, path.as_path())).collect();
+/// `libraries` (the same library serves both editions), and the system
+/// `target/fmu/HelicopterSystem.ssp`, and returns their paths, the FMI 2.0
+/// `Helicopter.fmu` first.
+fn package(libraries: &Libraries) -> Result<Vec<PathBuf>, String> {
     let folder = target_dir()?.join("fmu");
     let mut written = Edition::ALL
         .iter()
         .flat_map(|&edition| heli_fmu::models::ALL.iter().map(move |model| (edition, model.description())))
         .map(|(edition, description)| {
             let fmu = edition.fmu_path(&folder, description.model_identifier());
-            heli_fmu::package::write_edition_fmu(description, edition, &binaries, &fmu).map_err(|e| e.to_string())?;
+            heli_fmu::package::write_edition_fmu_with(description, edition, libraries, &fmu)
+                .map_err(|e| e.to_string())?;
             Ok(fmu)
         })
         .collect::<Result<Vec<_>, String>>()?;

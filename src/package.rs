@@ -1,26 +1,24 @@
-//! The `.fmu` archive: a zip of `modelDescription.xml`, one shared library per
-//! platform under `binaries/<platform>/`, and `documentation/index.html`, in
-//! either edition of FMI ([`Edition`]): FMI 2.0 (`target/fmu/<id>.fmu`, folders
-//! linux64, win64, darwin64) or FMI 3.0 (`target/fmu/fmi3/<id>.fmu`, folders
-//! x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin). Both editions
-//! pack the same shared library: it exports the fmi2* and the fmi3* functions.
+//! The `.fmu` archives of this library, written by fmukit-build: a zip of
+//! `modelDescription.xml`, one shared library per platform folder under
+//! `binaries/`, and `documentation/index.html`, in either edition of FMI
+//! ([`Edition`]): FMI 2.0 (`target/fmu/<id>.fmu`, folders linux64, win64,
+//! darwin64) or FMI 3.0 (`target/fmu/fmi3/<id>.fmu`, folders x86_64-linux,
+//! x86_64-windows, x86_64-darwin, aarch64-darwin). Both editions pack the
+//! same shared library: it exports the fmi2* and the fmi3* functions.
 
-use std::fmt;
-use std::fs::{self, File};
-use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-
-use zip::write::SimpleFileOptions;
-use zip::{CompressionMethod, DateTime, ZipWriter};
 
 use crate::description::Description;
 
-// Lives in src/ beside this file (not src/package/): the HTML generator is its
-// own concern, used only here.
-#[path = "documentation.rs"]
-mod documentation;
+pub use fmukit_build::{Libraries, PackageError, Platform};
 
-pub use documentation::index_html as documentation_html;
+/// The name of this crate's library target (`lib<name>.so`, `<name>.dll`, …).
+pub const LIBRARY: &str = "heli_fmu";
+
+/// The file cargo gives this crate's `cdylib` on `platform`.
+pub fn cargo_library_name(platform: Platform) -> String {
+    platform.cargo_library_name(LIBRARY)
+}
 
 /// The edition of the FMI standard an `.fmu` follows: which description it
 /// carries and how its platform folders are named.
@@ -36,9 +34,14 @@ impl Edition {
 
     /// `"FMI 2.0"`, `"FMI 3.0"`: as the documentation names the edition.
     pub fn label(self) -> &'static str {
+        fmukit_build::documentation::label(self.fmukit())
+    }
+
+    /// fmukit's name of this edition.
+    pub fn fmukit(self) -> fmukit::Edition {
         match self {
-            Edition::Fmi2 => "FMI 2.0",
-            Edition::Fmi3 => "FMI 3.0",
+            Edition::Fmi2 => fmukit::Edition::Fmi2,
+            Edition::Fmi3 => fmukit::Edition::Fmi3,
         }
     }
 
@@ -50,23 +53,13 @@ impl Edition {
         }
     }
 
-    /// Where the `.fmu` of `model_identifier` goes in the package folder
-    /// `folder`: `<folder>/<id>.fmu` (FMI 2.0, the names importers already
-    /// use) or `<folder>/fmi3/<id>.fmu`.
+    /// Where the `.fmu` of `model_identifier` goes in the package folder `folder`.
     pub fn fmu_path(self, folder: &Path, model_identifier: &str) -> PathBuf {
-        match self {
-            Edition::Fmi2 => folder.join(format!("{model_identifier}.fmu")),
-            Edition::Fmi3 => folder.join("fmi3").join(format!("{model_identifier}.fmu")),
-        }
+        fmukit_build::fmu_path(self.fmukit(), folder, model_identifier)
     }
 
-    /// The folders under `binaries/` that receive the library of `platform`.
-    /// FMI 3.0 (§2.5.1.4) names a platform by architecture and OS, so macOS has
-    /// two: the release's darwin library is one universal (x86_64 + arm64)
-    /// dylib, and the same file serves both folders. A library built on and
-    /// for one Mac ([`Platform::host`]) holds one architecture only; packaging
-    /// it still fills both folders, and the other architecture's importer
-    /// then fails to load it.
+    /// The folders under `binaries/` that receive the library of `platform`
+    /// (FMI 3.0 §2.5.1.4 names macOS twice: x86_64 and aarch64).
     pub fn platform_folders(self, platform: Platform) -> &'static [&'static str] {
         match (self, platform) {
             (Edition::Fmi2, Platform::Linux64) => &["linux64"],
@@ -79,73 +72,10 @@ impl Edition {
     }
 }
 
-/// A platform a release builds a library for: named by its FMI 2.0 folder
-/// (section 2.3), with the file suffix of its shared libraries. FMI 3.0's
-/// folders for it: [`Edition::platform_folders`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Platform {
-    Linux64,
-    Win64,
-    Darwin64,
-}
-
-impl Platform {
-    /// Every platform a release FMU carries, in archive order.
-    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Darwin64];
-
-    /// The FMI 2.0 folder name under `binaries/` (also the folder of
-    /// `package --platforms DIR`).
-    pub fn folder(self) -> &'static str {
-        match self {
-            Platform::Linux64 => "linux64",
-            Platform::Win64 => "win64",
-            Platform::Darwin64 => "darwin64",
-        }
-    }
-
-    /// The platform this program was compiled for (None on any other).
-    pub fn host() -> Option<Platform> {
-        match (std::env::consts::OS, std::env::consts::ARCH) {
-            ("linux", "x86_64") => Some(Platform::Linux64),
-            ("windows", "x86_64") => Some(Platform::Win64),
-            ("macos", "x86_64" | "aarch64") => Some(Platform::Darwin64),
-            _ => None,
-        }
-    }
-
-    /// The file name cargo gives this crate's `cdylib` on this platform.
-    pub fn cargo_library_name(self) -> &'static str {
-        match self {
-            Platform::Linux64 => "libheli_fmu.so",
-            Platform::Win64 => "heli_fmu.dll",
-            Platform::Darwin64 => "libheli_fmu.dylib",
-        }
-    }
-
-    fn suffix(self) -> &'static str {
-        match self {
-            Platform::Linux64 => "so",
-            Platform::Win64 => "dll",
-            Platform::Darwin64 => "dylib",
-        }
-    }
-}
-
-/// Where the shared library of `platform` sits inside the archive of the FMU
-/// `model_identifier` (FMI 2.0, section 2.3).
+/// Where the shared library of `platform` sits inside the FMI 2.0 archive of
+/// the FMU `model_identifier` (FMI 2.0 §2.3).
 pub fn binary_entry_name_for(platform: Platform, model_identifier: &str) -> String {
     format!("binaries/{}/{model_identifier}.{}", platform.folder(), platform.suffix())
-}
-
-/// Every entry the shared library of `platform` is stored under in the
-/// `edition` archive of `model_identifier`: `binaries/<folder>/<id>.<suffix>`.
-pub fn binary_entry_names(edition: Edition, platform: Platform, model_identifier: &str) -> Vec<String> {
-    let suffix = platform.suffix();
-    edition
-        .platform_folders(platform)
-        .iter()
-        .map(|folder| format!("binaries/{folder}/{model_identifier}.{suffix}"))
-        .collect()
 }
 
 /// The linux64 entry ([`binary_entry_name_for`] with [`Platform::Linux64`]).
@@ -153,50 +83,31 @@ pub fn binary_entry_name(model_identifier: &str) -> String {
     binary_entry_name_for(Platform::Linux64, model_identifier)
 }
 
-pub const MODEL_DESCRIPTION_ENTRY: &str = "modelDescription.xml";
-pub const DOCUMENTATION_ENTRY: &str = "documentation/index.html";
+pub use fmukit_build::archive::{DOCUMENTATION_ENTRY, MODEL_DESCRIPTION_ENTRY};
 
-/// Why an `.fmu` could not be written.
-#[derive(Debug)]
-pub enum PackageError {
-    /// Reading the shared library or writing the archive failed.
-    Io { path: PathBuf, source: io::Error },
-    /// The zip encoder failed.
-    Zip { path: PathBuf, source: zip::result::ZipError },
-}
-
-impl fmt::Display for PackageError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            PackageError::Io { path, source } => write!(f, "{}: {source}", path.display()),
-            PackageError::Zip { path, source } => write!(f, "{}: zip: {source}", path.display()),
+/// The libraries of `binaries` (one per platform; a darwin64 one is the universal dylib).
+pub fn libraries(binaries: &[(Platform, &Path)]) -> Libraries {
+    let mut libraries = Libraries::default();
+    for &(platform, path) in binaries {
+        let path = Some(path.to_path_buf());
+        match platform {
+            Platform::Linux64 => libraries.linux64 = path,
+            Platform::Win64 => libraries.win64 = path,
+            Platform::Darwin64 => libraries.darwin_universal = path,
         }
     }
+    libraries
 }
 
-impl std::error::Error for PackageError {
-    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
-        match self {
-            PackageError::Io { source, .. } => Some(source),
-            PackageError::Zip { source, .. } => Some(source),
-        }
-    }
-}
-
-/// Writes the `.fmu` of `description` at `out` around `shared_library` (the
-/// built `libheli_fmu.so`, which serves every FMU of this crate, stored as
-/// `binaries/linux64/<modelIdentifier>.so`).
-///
-/// The archive is written beside `out` and renamed into place, so a failure
-/// never leaves a truncated `.fmu` where an importer would find it.
+/// Writes the FMI 2.0 `.fmu` of `description` at `out` around `shared_library`
+/// (the built `libheli_fmu.so`, stored as `binaries/linux64/<modelIdentifier>.so`).
+/// Written beside `out` and renamed into place: a failure never leaves a
+/// truncated `.fmu` where an importer would find it.
 pub fn write_fmu(description: &Description, shared_library: &Path, out: &Path) -> Result<(), PackageError> {
     write_fmu_for(description, &[(Platform::Linux64, shared_library)], out)
 }
 
-/// Writes the `.fmu` of `description` at `out` with one shared library per
-/// platform: `binaries` lists `(platform, built library)`, each stored as
-/// `binaries/<platform>/<modelIdentifier>.<suffix>`. Same atomic write as
-/// [`write_fmu`]. FMI 2.0: [`write_edition_fmu`] with [`Edition::Fmi2`].
+/// Writes the FMI 2.0 `.fmu` of `description` at `out` with one shared library per platform.
 pub fn write_fmu_for(
     description: &Description,
     binaries: &[(Platform, &Path)],
@@ -205,67 +116,28 @@ pub fn write_fmu_for(
     write_edition_fmu(description, Edition::Fmi2, binaries, out)
 }
 
-/// Writes the `edition` `.fmu` of `description` at `out`: that edition's
-/// description, documentation and platform folders
-/// ([`binary_entry_names`]). Same atomic write as [`write_fmu`].
+/// Writes the `edition` `.fmu` of `description` at `out`.
 pub fn write_edition_fmu(
     description: &Description,
     edition: Edition,
     binaries: &[(Platform, &Path)],
     out: &Path,
 ) -> Result<(), PackageError> {
-    let io_error = |path: &Path| {
-        let path = path.to_path_buf();
-        move |source| PackageError::Io { path, source }
-    };
-    let libraries = binaries
-        .iter()
-        .map(|&(platform, path)| {
-            let bytes = fs::read(path).map_err(io_error(path))?;
-            let entries = binary_entry_names(edition, platform, description.model_identifier());
-            Ok(entries.into_iter().map(|entry| (entry, bytes.clone())).collect::<Vec<_>>())
-        })
-        .collect::<Result<Vec<_>, _>>()?
-        .concat();
-    if let Some(folder) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
-        fs::create_dir_all(folder).map_err(io_error(folder))?;
-    }
-
-    let mut partial_name = out.file_name().unwrap_or_default().to_os_string();
-    partial_name.push(".partial");
-    let partial = out.with_file_name(partial_name);
-    let result = write_archive(description, edition, &partial, &libraries)
-        .and_then(|()| fs::rename(&partial, out).map_err(io_error(out)));
-    if result.is_err() {
-        // Best effort: the original error is the one worth reporting.
-        let _ = fs::remove_file(&partial);
-    }
-    result
+    write_edition_fmu_with(description, edition, &libraries(binaries), out)
 }
 
-fn write_archive(
+/// Writes the `edition` `.fmu` of `description` at `out` with `libraries`
+/// (the thin macOS slices included, where built).
+pub fn write_edition_fmu_with(
     description: &Description,
     edition: Edition,
-    path: &Path,
-    libraries: &[(String, Vec<u8>)],
+    libraries: &Libraries,
+    out: &Path,
 ) -> Result<(), PackageError> {
-    let io_error = |source| PackageError::Io { path: path.to_path_buf(), source };
-    let zip_error = |source| PackageError::Zip { path: path.to_path_buf(), source };
+    fmukit_build::write_fmu(description.inner, edition.fmukit(), libraries, out)
+}
 
-    // A fixed timestamp: the same inputs give the same archive, byte for byte.
-    let options = SimpleFileOptions::default()
-        .compression_method(CompressionMethod::Deflated)
-        .last_modified_time(DateTime::default());
-    let mut zip = ZipWriter::new(File::create(path).map_err(io_error)?);
-    let documentation = documentation::index_html(description, edition);
-    let mut entries: Vec<(&str, &[u8])> =
-        vec![(MODEL_DESCRIPTION_ENTRY, edition.model_description(description).as_bytes())];
-    entries.extend(libraries.iter().map(|(entry, bytes)| (entry.as_str(), bytes.as_slice())));
-    entries.push((DOCUMENTATION_ENTRY, documentation.as_bytes()));
-    for (name, contents) in entries {
-        zip.start_file(name, options).map_err(zip_error)?;
-        zip.write_all(contents).map_err(io_error)?;
-    }
-    let file = zip.finish().map_err(zip_error)?;
-    file.sync_all().map_err(io_error)
+/// The documentation page of `description` in `edition`.
+pub fn documentation_html(description: &Description, edition: Edition) -> String {
+    fmukit_build::documentation::index_html(description.inner, edition.fmukit())
 }

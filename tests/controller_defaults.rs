@@ -9,7 +9,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::{controller, helicopter, plant, Description};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::model::layout::{INPUTS, STATES};
 use std::ffi::c_int;
 

@@ -92,6 +92,7 @@ fn layout_is_time_parameters_inputs_outputs_calculated() {
         Causality::Output => 3,
         Causality::CalculatedParameter => 4,
         Causality::Local => 5,
+        Causality::StructuralParameter => 6,
     };
     assert!(variables().windows(2).all(|w| ranks(w[0].causality) <= ranks(w[1].causality)));
 }
@@ -186,6 +187,7 @@ fn start_values_and_attribute_combinations() {
             }
             Causality::Independent => assert_eq!((initial, has_start), (None, false)),
             Causality::Local => assert_eq!((initial, has_start), (Some(Initial::Calculated), false), "{}", v.name),
+            Causality::StructuralParameter => panic!("{}: these FMUs have no structural parameters", v.name),
         }
         // Enumeration start values must name an item.
         if let (ValueType::Enumeration(ty), Some(Start::Integer(n))) = (v.value_type, v.start) {
@@ -201,7 +203,7 @@ fn every_unit_is_defined() {
             let definition = UNITS.iter().find(|u| u.name == unit);
             let definition = definition.unwrap_or_else(|| panic!("{}: unit {unit} not in UNITS", v.name));
             assert!(helicopter().xml.contains(&format!("<Unit name=\"{unit}\">")), "{unit}");
-            assert_eq!(v.display_unit, definition.display_unit.map(|(name, _)| name), "{}", v.name);
+            assert_eq!(v.display_unit, definition.display_units.first().map(|d| d.name), "{}", v.name);
         }
         let needs_unit = matches!(v.causality, Causality::Input | Causality::Output)
             || matches!(v.binding, Binding::Time | Binding::NoiseStd(_) | Binding::NoisePeriod);
@@ -526,7 +528,10 @@ fn fmi3_arrays_declare_their_dimensions_and_row_major_starts() {
     let d = helicopter();
     let q_start: Vec<String> = PAPER_Q_DIAG.iter().map(|q| format!("{q:?}")).collect();
     let q = d.fmi3_variable(by_name("Q[1]").unwrap().value_reference).expect("Q");
-    assert_eq!((q.name.as_str(), q.dimensions.as_slice()), ("Q", [13].as_slice()));
+    assert_eq!(
+        (q.name.as_str(), q.dimensions.as_slice()),
+        ("Q", [heli_fmu::description::Dimension::Fixed(13)].as_slice())
+    );
     let element = |name: &str| -> &'static str {
         let open = d.fmi3.xml.find(&format!("name=\"{name}\"")).unwrap_or_else(|| panic!("no {name}"));
         let start = d.fmi3.xml[..open].rfind('<').unwrap();
@@ -631,7 +636,7 @@ fn fmi3_package_holds_its_description_and_one_library_per_fmi3_platform() {
     let html = read("documentation/index.html");
     assert!(html.contains("FMI 3.0") && !html.contains("(FMI 2.0 ") && html.contains("Array variables"));
     assert!(html.contains(helicopter().fmi3.instantiation_token));
-    for v in &helicopter().fmi3.variables {
+    for v in helicopter().fmi3.variables {
         assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} not documented", v.name);
     }
     fs::remove_dir_all(&dir).ok();

@@ -13,7 +13,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use std::collections::BTreeMap;
 use std::ffi::c_int;
 

@@ -23,7 +23,6 @@
 mod callbacks;
 use heli_fmu::description::{helicopter, Causality, Description, ValueType};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
 use std::ffi::CString;
 use std::ptr::null;

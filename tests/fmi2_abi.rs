@@ -10,7 +10,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::{helicopter, Causality, Description, ValueType};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
 use std::ffi::{c_char, c_int, CString};
 use std::ptr::{null, null_mut};
@@ -555,6 +554,7 @@ fn start_values(fmu: Fmu) -> usize {
                 assert_eq!(value != 0, start, "{}", variable.name);
             }
             None => continue,
+            Some(other) => panic!("{}: these FMUs have no start {other:?}", variable.name),
         }
         checked += 1;
     }
@@ -713,11 +713,13 @@ fn states_saved_before_initialization_round_trip() {
                 }),
                 Some(Start::Boolean(b)) => Start::Boolean(!b),
                 None => panic!("{} has no start", parameter.name),
+                Some(other) => panic!("{}: these FMUs have no start {other:?}", parameter.name),
             };
             let status = match moved {
                 Start::Real(x) => unsafe { fmi2SetReal(fmu.c, &vr, 1, &x) },
                 Start::Integer(n) => unsafe { fmi2SetInteger(fmu.c, &vr, 1, &n) },
                 Start::Boolean(b) => unsafe { fmi2SetBoolean(fmu.c, &vr, 1, &(b as i32)) },
+                other => panic!("these FMUs have no start {other:?}"),
             };
             assert_eq!(status, Status::Ok, "{}: {}", fmu.id(), parameter.name);
             assert_eq!(unsafe { fmi2SetupExperiment(fmu.c, 0, 0.0, 1.5, 0, 0.0) }, Status::Ok);
@@ -750,6 +752,7 @@ fn states_saved_before_initialization_round_trip() {
                     assert_eq!(unsafe { fmi2GetBoolean(fresh.c, &vr, 1, &mut b) }, Status::Ok);
                     Start::Boolean(b != 0)
                 }
+                other => panic!("these FMUs have no start {other:?}"),
             };
             assert_eq!(read, moved, "{}: {} after the restore", fresh.id(), parameter.name);
             assert_eq!(fresh.get("time"), 1.5, "{}: the start time travels with the state", fresh.id());

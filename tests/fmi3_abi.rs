@@ -8,14 +8,10 @@
 mod common;
 
 use common::Logger as Fmi2Logger;
-use heli_fmu::description::{Causality, Description, ValueType};
+use heli_fmu::description::{Causality, Description, Dimension, ValueType};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::{Fmi2Component, FMI2_CO_SIMULATION, FMI2_MODEL_EXCHANGE};
 use heli_fmu::fmi3::exports::*;
-use heli_fmu::fmi3::scheduled::*;
-use heli_fmu::fmi3::stepping::*;
-use heli_fmu::fmi3::types::*;
-use heli_fmu::fmi3::values::*;
 use heli_fmu::models;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::sync::Mutex;
@@ -266,9 +262,9 @@ fn model_exchange_matches_fmi2_bit_for_bit() {
 fn arrays_are_their_elements() {
     let d = heli_fmu::description::helicopter();
     let q = d.fmi3_variable(d.variables.by_name("Q[1]").unwrap().value_reference).unwrap();
-    assert_eq!((q.name.as_str(), q.dimensions.as_slice(), q.elements.len()), ("Q", &[13usize][..], 13));
+    assert_eq!((q.name.as_str(), q.dimensions.as_slice(), q.elements.len()), ("Q", &[Dimension::Fixed(13)][..], 13));
     let k = d.fmi3_variable(d.variables.by_name("K[1,1]").unwrap().value_reference).unwrap();
-    assert_eq!(k.dimensions, vec![4, 13]);
+    assert_eq!(k.dimensions, vec![Dimension::Fixed(4), Dimension::Fixed(13)]);
 
     let fmi3 = Fmi3::co_simulation(d, false, false);
     let logger = Fmi2Logger::new();
@@ -536,7 +532,7 @@ fn scheduled_execution_equals_co_simulation_sample_by_sample() {
     let inputs = real_vrs(d, Causality::Input);
     let outputs = real_vrs(d, Causality::Output);
     assert!(!inputs.is_empty() && !outputs.is_empty());
-    let h = clock.interval;
+    let h = clock.clock.and_then(|c| c.interval).expect("a constant clock");
     let activate = |t: f64| unsafe { fmi3ActivateModelPartition(scheduled.instance, clock.value_reference, t) };
     let mut moved = false;
     for k in 1..=60 {

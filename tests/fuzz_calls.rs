@@ -36,7 +36,6 @@
 mod callbacks;
 use heli_fmu::description::{Causality, Description, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
 use proptest::prelude::*;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};
@@ -175,6 +174,7 @@ fn family(v: &Variable) -> Family {
         ValueType::Real => Family::Real,
         ValueType::Integer | ValueType::Enumeration(_) => Family::Integer,
         ValueType::Boolean => Family::Boolean,
+        other => panic!("these FMUs have no {other:?} variables"),
     }
 }
 

@@ -9,7 +9,6 @@
 mod callbacks;
 use heli_fmu::description::{helicopter, plant, Description};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::model::layout::N_STATES;
 use proptest::prelude::*;
 use std::ffi::CString;

@@ -13,7 +13,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::{helicopter, plant, Binding, Causality, Dependencies, Description, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::model::layout::{GUST_STATE, N_STATES};
 use heli_fmu::model::{FlightCondition, Plant, Variant};
 use heli_fmu::sim::noise::TYPICAL_SENSOR_NOISE;

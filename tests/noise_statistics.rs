@@ -22,7 +22,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::helicopter;
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::model::layout::{INPUTS, STATES};
 use nalgebra::{Matrix2, Vector2};
 

@@ -20,7 +20,6 @@ mod callbacks;
 use heli_fmu::control::discretize::CACHE_SLOTS;
 use heli_fmu::description::{Causality, Description, Start, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
@@ -62,6 +61,7 @@ impl Fmu {
                 Start::Real(x) => fmi2SetReal(self.c, &vr, 1, &x),
                 Start::Integer(n) => fmi2SetInteger(self.c, &vr, 1, &n),
                 Start::Boolean(b) => fmi2SetBoolean(self.c, &vr, 1, &(b as Fmi2Boolean)),
+                other => panic!("{}: these FMUs have no start {other:?}", v.name),
             }
         };
         assert_eq!(status, Status::Ok, "{}: set {} = {value:?}", self.id(), v.name);
@@ -91,6 +91,7 @@ impl Fmu {
                     assert_eq!(fmi2GetBoolean(self.c, &vr, 1, &mut b), Status::Ok, "{}", v.name);
                     Start::Boolean(b != FMI2_FALSE)
                 }
+                other => panic!("{}: these FMUs have no {other:?} variables", v.name),
             }
         }
     }
@@ -181,6 +182,7 @@ fn moved(v: &Variable) -> Start {
             _ => n + 1,
         }),
         Start::Boolean(b) => Start::Boolean(!b),
+        other => panic!("{}: these FMUs have no start {other:?}", v.name),
     }
 }
 

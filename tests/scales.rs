@@ -8,7 +8,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::{controller, helicopter, plant, Description};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::model::layout::{state, N_STATES};
 use heli_fmu::model::scales::NOMINAL;
 use heli_fmu::model::{FlightCondition, Plant, Variant};

@@ -4,7 +4,7 @@
 use heli_fmu::control::tracking::TrackingLaw;
 use heli_fmu::model::layout::{state, N_INPUTS, N_STATES};
 use heli_fmu::model::{FlightCondition, Variant};
-use heli_fmu::sim::snapshot::{decode, encode};
+use heli_fmu::sim::snapshot::{open, seal};
 use heli_fmu::sim::{Config, Inputs, Simulation};
 use nalgebra::{SMatrix, SVector};
 
@@ -238,8 +238,8 @@ fn rollback_reproduces_the_next_100_steps_bit_for_bit() {
     sim.restore(&saved).unwrap();
     assert_eq!(first, trace(&mut sim, 100, 0.003));
     // Through the serialised form, into a fresh simulation.
-    let blob = encode(&saved, "test-identity", &[]);
-    let (decoded, _) = decode(&blob, "test-identity").unwrap();
+    let blob = seal(&saved, "test-identity", &[]);
+    let (decoded, _) = open(&blob, "test-identity").unwrap();
     let mut fresh = Simulation::from_snapshot(&decoded).unwrap();
     assert_eq!(first, trace(&mut fresh, 100, 0.003));
 }
@@ -247,13 +247,13 @@ fn rollback_reproduces_the_next_100_steps_bit_for_bit() {
 #[test]
 fn corrupt_or_foreign_blobs_are_refused() {
     let sim = Simulation::new(noisy_config(), 0.0).unwrap();
-    let blob = encode(&sim.snapshot(), "id-1", &[]);
-    assert!(decode(&blob, "id-2").is_err(), "foreign identity accepted");
-    assert!(decode(&blob[..blob.len() - 1], "id-1").is_err(), "truncated blob accepted");
+    let blob = seal(&sim.snapshot(), "id-1", &[]);
+    assert!(open(&blob, "id-2").is_err(), "foreign identity accepted");
+    assert!(open(&blob[..blob.len() - 1], "id-1").is_err(), "truncated blob accepted");
     for position in [0, 9, 40, blob.len() / 2, blob.len() - 1] {
         let mut corrupt = blob.clone();
         corrupt[position] ^= 0x55;
-        assert!(decode(&corrupt, "id-1").is_err(), "corruption at byte {position} accepted");
+        assert!(open(&corrupt, "id-1").is_err(), "corruption at byte {position} accepted");
     }
 }
 
@@ -327,8 +327,8 @@ fn crafted_blobs_with_a_valid_checksum_are_refused() {
     bad_period.config.noise_period = 1e-300;
     crafted.push(("noise period below its minimum", bad_period));
     for (what, snapshot) in crafted {
-        let blob = encode(&snapshot, "id", &[]);
-        assert!(decode(&blob, "id").is_err(), "{what}: accepted");
+        let blob = seal(&snapshot, "id", &[]);
+        assert!(open(&blob, "id").is_err(), "{what}: accepted");
     }
-    assert!(decode(&encode(&good, "id", &[]), "id").is_ok());
+    assert!(open(&seal(&good, "id", &[]), "id").is_ok());
 }

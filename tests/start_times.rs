@@ -13,7 +13,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::{Description, ValueType};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
 use std::ffi::c_int;
 use std::ptr::null_mut;

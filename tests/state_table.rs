@@ -36,7 +36,6 @@ mod common;
 use common::Logger;
 use heli_fmu::description::{Causality, Description, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
-use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
 use std::collections::HashMap;
 use std::ffi::CStr;
@@ -736,6 +735,7 @@ fn moved(v: &Variable) -> heli_fmu::description::Start {
             _ => n + 1,
         }),
         Start::Boolean(b) => Start::Boolean(!b),
+        other => panic!("{}: these FMUs have no start {other:?}", v.name),
     }
 }
 
@@ -747,6 +747,7 @@ fn set(fmu: &Fmu, v: &Variable, value: heli_fmu::description::Start) -> Status {
             Start::Real(x) => fmi2SetReal(fmu.c, &vr, 1, &x),
             Start::Integer(n) => fmi2SetInteger(fmu.c, &vr, 1, &n),
             Start::Boolean(b) => fmi2SetBoolean(fmu.c, &vr, 1, &(b as Fmi2Boolean)),
+            other => panic!("{}: these FMUs have no start {other:?}", v.name),
         }
     }
 }

@@ -5,7 +5,7 @@
 use heli_fmu::sim::noise::Pcg32;
 use heli_fmu::turbulence::snapshot::fnv1a64;
 use heli_fmu::turbulence::{
-    decode, encode, Turbulence, TurbulenceError, TurbulenceParameters, TurbulenceSnapshot, MAX_SAMPLES_PER_STEP,
+    open, seal, Turbulence, TurbulenceError, TurbulenceParameters, TurbulenceSnapshot, MAX_SAMPLES_PER_STEP,
 };
 
 const GUID: &str = "{turbulence-test}";
@@ -88,7 +88,7 @@ fn rollback_and_byte_round_trip_are_bit_exact() {
     let mut turbulence = Turbulence::new(p, 1.0).unwrap();
     turbulence.step_to(5.123).unwrap();
     let saved = turbulence.snapshot();
-    let bytes = encode(&saved, GUID, b"caller data");
+    let bytes = seal(&saved, GUID, b"caller data");
     let continue_run = |t: &mut Turbulence| -> Vec<u64> {
         let mut bits = Vec::new();
         for k in 1..=500 {
@@ -107,7 +107,7 @@ fn rollback_and_byte_round_trip_are_bit_exact() {
     assert_eq!(turbulence.snapshot(), end_state);
 
     // A fresh generator from the bytes.
-    let (decoded, caller) = decode(&bytes, GUID).unwrap();
+    let (decoded, caller) = open(&bytes, GUID).unwrap();
     assert_eq!(caller, b"caller data");
     assert_eq!(decoded, saved);
     let mut fresh = Turbulence::from_snapshot(&decoded).unwrap();
@@ -124,12 +124,12 @@ fn rollback_and_byte_round_trip_are_bit_exact() {
 fn corrupt_foreign_and_crafted_blobs_are_refused() {
     let mut turbulence = Turbulence::new(defaults(), 0.0).unwrap();
     turbulence.step_to(1.0).unwrap();
-    let bytes = encode(&turbulence.snapshot(), GUID, &[]);
-    let message = |b: &[u8]| decode(b, GUID).unwrap_err().0;
+    let bytes = seal(&turbulence.snapshot(), GUID, &[]);
+    let message = |b: &[u8]| open(b, GUID).unwrap_err().0;
 
     assert!(message(&bytes[..bytes.len() - 1]).contains("checksum"));
     assert!(message(&bytes[..10]).contains("too short"));
-    assert!(decode(&bytes, "{another}").unwrap_err().0.contains("another model"));
+    assert!(open(&bytes, "{another}").unwrap_err().0.contains("another model"));
     let mut flipped = bytes.clone();
     flipped[60] ^= 1;
     assert!(message(&flipped).contains("checksum"));
@@ -158,7 +158,7 @@ fn corrupt_foreign_and_crafted_blobs_are_refused() {
     let crafted = |change: &dyn Fn(&mut TurbulenceSnapshot)| {
         let mut s = saved;
         change(&mut s);
-        message(&resign(encode(&s, GUID, &[])))
+        message(&resign(seal(&s, GUID, &[])))
     };
     assert!(crafted(&|s| s.rng.increment &= !1).contains("increment is even"));
     assert!(crafted(&|s| s.filter[3] = f64::NAN).contains("non-finite"));

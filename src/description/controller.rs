@@ -9,25 +9,22 @@
 //! needs no iteration and a Gauss–Seidel one gets the same result.
 
 use crate::description::parts::{self, Choice};
-use crate::description::variables::{Causality, DefaultExperiment, Dependencies, Structure};
-use crate::description::vocabulary::{Binding, ModelInfo, Table, Variable, ARRAY_DESCRIPTIONS, UNITS};
+use crate::description::vocabulary::{Binding, ModelInfo, Table, Variable};
+use crate::description::{pages, product_info};
 use crate::model::layout::STATES;
+use fmukit::{Causality, Dependencies, Structure};
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "HelicopterController",
-    description: "Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.): \
-                  sampled-data design, one sample of computation delay, actuator limits, sensor noise",
-    model_exchange: false,
-    sample_clock: Some("sample_period"),
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
-    units: &UNITS,
-    array_descriptions: &ARRAY_DESCRIPTIONS,
+pub static INFO: ModelInfo = product_info(
+    "HelicopterController",
+    "Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.): \
+     sampled-data design, one sample of computation delay, actuator limits, sensor noise",
     build,
     structure,
-};
+    ("digital LQR flight controller for the Yamaha R-50", pages::CONTROLLER),
+);
 
 fn build(t: &mut Table) {
-    t.time(Binding::Time);
+    t.time(Binding::Time).with_unit("s");
     parts::plant_choice(t, Choice::Integer);
     parts::tracking_choice(t, Choice::Integer);
     parts::sampling(t, 1, 1);
@@ -55,6 +52,7 @@ fn build(t: &mut Table) {
     parts::references(t);
     parts::control_outputs(t, "the controller's command in flight");
     parts::digital_gain(t, "");
+    crate::description::clock::sample_clock(t);
 }
 
 fn structure(table: &[Variable], v: &Variable) -> Structure {

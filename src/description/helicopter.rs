@@ -5,30 +5,25 @@
 use crate::description::parts::{self, Choice};
 use crate::description::plant::{self as plant_table, gust_enters, A_STRUCTURE, B_STRUCTURE};
 use crate::description::scales;
-use crate::description::variables::{
-    lowercase_first, value_references_where, Causality, DefaultExperiment, Dependencies, Initial, Start, Structure,
-    ValueType,
-};
-use crate::description::vocabulary::{gain_unit, Binding, ModelInfo, Table, Variable, ARRAY_DESCRIPTIONS, UNITS};
+use crate::description::vocabulary::{gain_unit, Binding, ModelInfo, Table, Variable};
+use crate::description::{pages, product_info};
 use crate::model::layout::{INPUTS, STATES};
+use fmukit::variables::{lowercase_first, value_references_where};
+use fmukit::{Causality, Dependencies, Initial, Start, Structure, ValueType};
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "Helicopter",
-    description: "Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., \
-                  Mettler's identified structure) with an LQR controller",
-    model_exchange: true,
-    sample_clock: None,
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
-    units: &UNITS,
-    array_descriptions: &ARRAY_DESCRIPTIONS,
+pub static INFO: ModelInfo = product_info(
+    "Helicopter",
+    "Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., \
+     Mettler's identified structure) with an LQR controller",
     build,
     structure,
-};
+    ("Yamaha R-50 helicopter with LQR", pages::HELICOPTER),
+);
 
 /// The table, in value-reference order: time, parameters, inputs, outputs,
 /// calculated parameters, state derivatives (Model Exchange).
 fn build(t: &mut Table) {
-    t.time(Binding::Time);
+    t.time(Binding::Time).with_unit("s");
     parts::plant_choice(t, Choice::Enumeration);
     parts::tracking_choice(t, Choice::Enumeration);
     t.parameter("controller_enabled", ValueType::Boolean, Start::Boolean(true), Binding::ControllerEnabled)

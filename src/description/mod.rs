@@ -1,113 +1,135 @@
-//! The FMUs' descriptions: one table of variables per FMU (the runtime
-//! dispatches on it) and the `modelDescription.xml` that `build.rs` generates
-//! from the same table.
+//! The FMUs' descriptions: one table of variables per FMU, in fmukit's table
+//! builder — the runtime dispatches on it, and fmukit generates both
+//! editions' `modelDescription.xml` and fmukit-build the documentation from
+//! the same table.
 //!
-//! `variables.rs` holds the generic building blocks (a table of variables of
-//! any binding type, nothing helicopter-specific); `vocabulary.rs` this
-//! product's bindings, units and enumerations; `helicopter.rs`, … one table
-//! each.
-//! `xml.rs` beside this file renders the FMI 2.0 XML, `xml3.rs` the FMI 3.0
-//! one. Only `build.rs` compiles them: quick-xml is a build-dependency, because
-//! the runtime never writes XML. `arrays.rs` is the FMI 3.0 view of a table
-//! (which scalars form one array), shared by the runtime and `xml3.rs`.
+//! `vocabulary.rs` holds this product's bindings, units and enumerations;
+//! `parts.rs` the groups of variables several FMUs share; `helicopter.rs`,
+//! `plant.rs`, `controller.rs`, `turbulence.rs` one table each; `pages.rs`
+//! the hand-written parts of the FMUs' documentation pages.
 
-pub mod arrays;
 pub mod clock;
 pub mod controller;
 pub mod helicopter;
+pub mod pages;
 pub mod parts;
 pub mod plant;
 pub mod scales;
 pub mod turbulence;
-pub mod variables;
 pub mod vocabulary;
 
-use std::sync::OnceLock;
-
-pub use arrays::{fmi3_variables, Fmi3Variable};
-pub use clock::{sample_clock, Fmi3Clock};
-pub use variables::{
-    log_categories, Causality, Dependencies, EnumerationItem, EnumerationType, Initial, Start, Unit, ValueType,
-    Variability, LOG_CATEGORIES,
+pub use fmukit::arrays::Fmi3Variable;
+pub use fmukit::variables::{log_categories, LOG_CATEGORIES};
+pub use fmukit::{
+    Causality, Dependencies, Dimension, EnumerationItem, EnumerationType, Initial, Start, Unit, ValueType, Variability,
 };
 pub use vocabulary::{
     Binding, ModelInfo, Variable, Variables, CONTROLLER_TYPE, FLIGHT_CONDITION, MODEL_VARIANT, TRACKING_LAW, UNITS,
     WEIGHT_SET,
 };
 
-/// One FMU of this library: its table and its generated description.
+/// One of this product's FMUs as its table says: identity, units, the
+/// product's authorship and state format, its documentation page.
+pub const fn product_info(
+    model_identifier: &'static str,
+    description: &'static str,
+    build: fn(&mut vocabulary::Table),
+    structure: fn(&[Variable], &Variable) -> fmukit::Structure,
+    page: (&'static str, &'static str),
+) -> ModelInfo {
+    ModelInfo::new(model_identifier, description, build)
+        .with_structure(structure)
+        .with_default_experiment(0.0, 20.0, 0.01)
+        .with_units(&UNITS)
+        .with_array_descriptions(&vocabulary::ARRAY_DESCRIPTIONS)
+        .with_authorship(vocabulary::AUTHORSHIP)
+        .with_state_format(vocabulary::STATE_MAGIC, vocabulary::STATE_VERSION)
+        .with_documentation(fmukit::Documentation {
+            title: page.0,
+            introduction: page.1,
+            fmi3_introduction: pages::FMI3,
+        })
+}
+
+/// One FMU of this library: its table and its generated descriptions (a view
+/// of fmukit's [`fmukit::Description`] with this product's names).
 pub struct Description {
-    pub variables: Variables,
-    /// The `guid` attribute: a hash of the description itself, so it changes
-    /// exactly when the description does. `fmi2Instantiate` picks the model by it.
+    pub variables: &'static Variables,
+    /// The `guid` of its FMI 2.0 `modelDescription.xml` (a hash of it).
     pub guid: &'static str,
-    /// The generated `modelDescription.xml`, as packed into the `.fmu`.
+    /// The FMI 2.0 `modelDescription.xml`, as packed into the `.fmu`.
     pub xml: &'static str,
     /// The same FMU in FMI 3.0.
     pub fmi3: Fmi3Description,
+    /// fmukit's description behind it.
+    pub inner: &'static fmukit::Description<Binding>,
 }
 
-/// The FMI 3.0 edition of one FMU: same table, arrays where the FMI 2.0 names
-/// have indices ([`arrays`]).
+/// The FMI 3.0 edition of one FMU.
 pub struct Fmi3Description {
-    /// The generated FMI 3.0 `modelDescription.xml`, as packed into `fmi3/<id>.fmu`.
     pub xml: &'static str,
-    /// The `instantiationToken` attribute: a hash of the FMI 3.0 description,
-    /// as the GUID is of the FMI 2.0 one. `fmi3Instantiate*` picks the model by it.
     pub instantiation_token: &'static str,
-    /// The FMI 3.0 variables in ascending value reference (the clock apart).
-    pub variables: Vec<Fmi3Variable>,
+    /// The FMI 3.0 variables in ascending value reference.
+    pub variables: &'static [Fmi3Variable],
     /// The input clock of Scheduled Execution, where the FMU offers it.
-    pub clock: Option<Fmi3Clock>,
+    pub clock: Option<&'static Variable>,
 }
 
-impl Fmi3Description {
-    /// The FMI 3.0 variable (scalar or whole array) whose `valueReference` is
-    /// `vr`; `None` for any other number, also for the FMI 2.0 value reference
-    /// of an array element other than the first. O(log n): a binary search,
-    /// the variables being in ascending value reference.
-    pub fn fmi3_variable(&self, vr: u32) -> Option<&Fmi3Variable> {
-        let index = self.variables.binary_search_by_key(&vr, |v| v.value_reference).ok()?;
-        self.variables.get(index)
-    }
+/// What an FMU offers, as the tests and tools ask it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Offers {
+    pub model_identifier: &'static str,
+    pub model_exchange: bool,
+    pub scheduled_execution: bool,
 }
 
 impl Description {
-    pub fn info(&self) -> &'static ModelInfo {
-        self.variables.info
+    fn of(inner: &'static fmukit::Description<Binding>) -> Description {
+        let fmi2 = inner.fmi2.as_ref().expect("this product's FMUs exist in FMI 2.0");
+        let fmi3 = inner.fmi3.as_ref().expect("this product's FMUs exist in FMI 3.0");
+        Description {
+            variables: &inner.variables,
+            guid: &fmi2.guid,
+            xml: &fmi2.xml,
+            fmi3: Fmi3Description {
+                xml: &fmi3.xml,
+                instantiation_token: &fmi3.instantiation_token,
+                variables: &inner.fmi3_variables,
+                clock: inner.variables.clocks().next(),
+            },
+            inner,
+        }
+    }
+
+    pub fn info(&self) -> Offers {
+        Offers {
+            model_identifier: self.model_identifier(),
+            model_exchange: self.inner.interfaces.model_exchange,
+            scheduled_execution: self.inner.interfaces.scheduled_execution,
+        }
     }
 
     pub fn model_identifier(&self) -> &'static str {
-        self.variables.info.model_identifier
+        self.inner.model_identifier()
     }
 
-    /// [`Fmi3Description::fmi3_variable`] of this FMU.
-    pub fn fmi3_variable(&self, vr: u32) -> Option<&Fmi3Variable> {
-        self.fmi3.fmi3_variable(vr)
+    /// The FMI 3.0 variable (scalar or whole array) whose `valueReference` is `vr`.
+    pub fn fmi3_variable(&self, vr: u32) -> Option<&'static Fmi3Variable> {
+        self.inner.fmi3_variable(vr)
     }
 }
 
-/// Declares the accessor of one FMU's description, reading what `build.rs`
-/// wrote for it into `OUT_DIR`.
+/// Declares the accessor of one FMU's description: fmukit builds it when the
+/// FMU is first described, from the table of its model.
 macro_rules! description {
-    ($(#[$doc:meta])* $accessor:ident, $module:ident, $identifier:literal) => {
+    ($(#[$doc:meta])* $accessor:ident, $model:ty, $index:literal) => {
         $(#[$doc])*
         pub fn $accessor() -> &'static Description {
-            static DESCRIPTION: OnceLock<Description> = OnceLock::new();
+            static DESCRIPTION: std::sync::OnceLock<Description> = std::sync::OnceLock::new();
             DESCRIPTION.get_or_init(|| {
-                let variables = Variables::new(&$module::INFO);
-                let fmi3 = Fmi3Description {
-                    xml: include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".fmi3.xml")),
-                    instantiation_token: include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".fmi3.token")),
-                    variables: fmi3_variables(&variables),
-                    clock: sample_clock(&variables),
-                };
-                Description {
-                    variables,
-                    guid: include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".guid")),
-                    xml: include_str!(concat!(env!("OUT_DIR"), "/", $identifier, ".xml")),
-                    fmi3,
-                }
+                crate::FMUKIT_FMUS[$index].description().unwrap_or_else(|e| panic!("{e}"));
+                let inner = fmukit::description::registered::<$model>().unwrap_or_else(|e| panic!("{e}"));
+                Description::of(inner)
             })
         }
     };
@@ -116,24 +138,24 @@ macro_rules! description {
 description!(
     /// `Helicopter.fmu`: plant and controller in one (the paper's configuration).
     helicopter,
-    helicopter,
-    "Helicopter"
+    crate::models::Helicopter,
+    0
 );
 description!(
     /// `HelicopterPlant.fmu`: the open-loop plant alone.
     plant,
-    plant,
-    "HelicopterPlant"
+    crate::models::HelicopterPlant,
+    1
 );
 description!(
     /// `HelicopterController.fmu`: the digital controller alone.
     controller,
-    controller,
-    "HelicopterController"
+    crate::models::HelicopterController,
+    2
 );
 description!(
     /// `Turbulence.fmu`: Dryden gusts.
     turbulence,
-    turbulence,
-    "Turbulence"
+    crate::models::TurbulenceFmu,
+    3
 );

@@ -3,11 +3,12 @@
 //! that a variable shared by several FMUs is written once.
 
 use crate::control::weights::{DELTA_MAX, PAPER_Q_DIAG, PAPER_R_DIAG, X_MAX};
-use crate::description::variables::{lowercase_first, EnumerationType, Start, ValueType};
 use crate::description::vocabulary::{
     gain_unit, weight_unit, Binding, Table, CONTROLLER_TYPE, FLIGHT_CONDITION, MODEL_VARIANT, TRACKING_LAW, WEIGHT_SET,
 };
 use crate::model::layout::{GUSTS, INPUTS, N_STATES, REFERENCES, STATES};
+use fmukit::variables::lowercase_first;
+use fmukit::{EnumerationType, Start, ValueType};
 
 /// How a choice among named items is declared: as an FMI Enumeration (the
 /// monolith, for importers that show the items), or as an Integer with

@@ -6,29 +6,25 @@
 
 use crate::control::weights::X_MAX;
 use crate::description::parts::{self, Choice};
-use crate::description::variables::{
-    lowercase_first, value_references_where, Causality, DefaultExperiment, Dependencies, Structure,
-};
-use crate::description::vocabulary::{derivative_unit, Binding, ModelInfo, Table, Variable, ARRAY_DESCRIPTIONS, UNITS};
+use crate::description::vocabulary::{derivative_unit, Binding, ModelInfo, Table, Variable};
+use crate::description::{pages, product_info};
 use crate::model::layout::input::{COL, LAT, LON, PED};
 use crate::model::layout::state::{A, B, C, D, P, PHI, Q, R, R_FB, THETA, U, V, W};
 use crate::model::layout::{GUST_STATE, INPUTS, N_STATES, STATES};
+use fmukit::variables::{lowercase_first, value_references_where};
+use fmukit::{Causality, Dependencies, Structure};
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "HelicopterPlant",
-    description: "Yamaha R-50 small-scale helicopter, open-loop 13-state linear model (Dharmayanda et al., \
-                  Mettler's identified structure), driven by the four controls and a gust",
-    model_exchange: true,
-    sample_clock: None,
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
-    units: &UNITS,
-    array_descriptions: &ARRAY_DESCRIPTIONS,
+pub static INFO: ModelInfo = product_info(
+    "HelicopterPlant",
+    "Yamaha R-50 small-scale helicopter, open-loop 13-state linear model (Dharmayanda et al., \
+     Mettler's identified structure), driven by the four controls and a gust",
     build,
     structure,
-};
+    ("Yamaha R-50 helicopter, open-loop plant", pages::PLANT),
+);
 
 fn build(t: &mut Table) {
-    t.time(Binding::Time);
+    t.time(Binding::Time).with_unit("s");
     parts::plant_choice(t, Choice::Integer);
     crate::description::scales::plant_scales(t);
     for (k, input) in INPUTS.iter().enumerate() {

@@ -4,12 +4,10 @@
 //! `design_scale_<name>` multiplying it in the plant the LQR is designed on.
 //! Start 1.0 (the paper's value), min 0. `hcg` and `tauped` enter no equation,
 //! so they get none.
-//!
-//! Compiled by `build.rs` too: std and `crate::model::table3` only.
 
-use crate::description::variables::{Start, ValueType};
 use crate::description::vocabulary::{Binding, Table};
 use crate::model::table3::{DESCRIPTIONS, IN_NO_EQUATION, NAMES};
+use fmukit::{Start, ValueType};
 
 /// The quantities that get a scale: `(row of Table 3, name, what it is)`.
 fn scaled() -> impl Iterator<Item = (usize, &'static str, &'static str)> {

@@ -1,28 +1,25 @@
 //! The variable table of `Turbulence.fmu`: Dryden gusts (MIL-F-8785C,
 //! low altitude) in body axes, for `HelicopterPlant.fmu` or any vehicle model.
 
-use crate::description::variables::{Causality, DefaultExperiment, Dependencies, Start, Structure, ValueType};
-use crate::description::vocabulary::{Binding, ModelInfo, Table, Variable, ARRAY_DESCRIPTIONS, UNITS};
+use crate::description::vocabulary::{Binding, ModelInfo, Table, Variable};
+use crate::description::{pages, product_info};
 use crate::model::layout::GUSTS;
+use fmukit::{Causality, Dependencies, Start, Structure, ValueType};
 
-pub static INFO: ModelInfo = ModelInfo {
-    model_identifier: "Turbulence",
-    description: "Dryden turbulence (MIL-F-8785C / MIL-HDBK-1797, low altitude): gust velocities in body axes \
-                  from altitude, airspeed and the wind at 20 ft, exact for any step size",
-    model_exchange: false,
-    sample_clock: None,
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
-    units: &UNITS,
-    array_descriptions: &ARRAY_DESCRIPTIONS,
+pub static INFO: ModelInfo = product_info(
+    "Turbulence",
+    "Dryden turbulence (MIL-F-8785C / MIL-HDBK-1797, low altitude): gust velocities in body axes \
+     from altitude, airspeed and the wind at 20 ft, exact for any step size",
     build,
     structure,
-};
+    ("Dryden turbulence", pages::TURBULENCE),
+);
 
 const AXES: [&str; 3] = ["u (longitudinal)", "v (lateral)", "w (vertical)"];
 
 fn build(t: &mut Table) {
     use ValueType::{Integer, Real};
-    t.time(Binding::Time);
+    t.time(Binding::Time).with_unit("s");
     t.parameter("altitude", Real, Start::Real(100.0), Binding::Altitude)
         .with_unit("ft")
         .with_min(10.0)

@@ -1,21 +1,20 @@
 //! This product's vocabulary for its variable tables: what a variable is
 //! ([`Binding`], which the models dispatch on), the units the helicopter's
-//! quantities are in, and the enumerations of its choice parameters. The
-//! generic building blocks (`variables.rs`) take these as parameters; the
-//! aliases below fix them for every table of this product.
-//!
-//! Compiled by `build.rs` too (std only).
+//! quantities are in, and the enumerations of its choice parameters. fmukit's
+//! generic tables take these as parameters; the aliases below fix them for
+//! every table of this product.
 
-use crate::description::variables::{self, item, EnumerationType, Unit};
+use fmukit::variables::item;
+use fmukit::{BaseUnit, DisplayUnit, EnumerationType, Unit};
 
 /// A variable of this product's FMUs.
-pub type Variable = variables::Variable<Binding>;
+pub type Variable = fmukit::Variable<Binding>;
 /// The table of one of this product's FMUs.
-pub type Variables = variables::Variables<Binding>;
+pub type Variables = fmukit::Variables<Binding>;
 /// The builder of such a table.
-pub type Table = variables::Table<Binding>;
+pub type Table = fmukit::Table<Binding>;
 /// One of this product's FMUs, as the description builds it.
-pub type ModelInfo = variables::ModelInfo<Binding>;
+pub type ModelInfo = fmukit::ModelInfo<Binding>;
 
 /// What a variable is. Indices are 0-based; `Reference` indexes
 /// `layout::REFERENCES`; `Pilot`, `Control`, `R`, `DeltaMax` index
@@ -73,6 +72,8 @@ pub enum Binding {
     Scale(usize),
     /// `design_scale_<name>`: the same for the plant the controller is designed on.
     DesignScale(usize),
+    /// FMI 3.0 Scheduled Execution: the controller's sample as an input clock.
+    SampleClock,
 }
 
 pub static FLIGHT_CONDITION: EnumerationType = EnumerationType {
@@ -123,27 +124,50 @@ pub static WEIGHT_SET: EnumerationType = EnumerationType {
 
 const DEGREES_PER_RADIAN: f64 = 57.29577951308232;
 
-/// Every unit a variable may use.
+/// A unit with the display unit `display` (value in it = `factor` · value).
+const fn displayed(name: &'static str, m: i32, s: i32, rad: i32, display: &'static [DisplayUnit]) -> Unit {
+    Unit { name, base: BaseUnit { m, s, rad, ..BaseUnit::ONE }, display_units: display }
+}
+
+const fn degrees(name: &'static str) -> DisplayUnit {
+    DisplayUnit { name, factor: DEGREES_PER_RADIAN, offset: 0.0 }
+}
+
+/// Every unit a variable may use (SI base-unit exponents: m, s, rad; factors to SI).
 pub static UNITS: [Unit; 14] = [
-    Unit { name: "ft/s", m: 1, s: -1, rad: 0, factor: 0.3048, display_unit: None },
-    Unit { name: "ft", m: 1, s: 0, rad: 0, factor: 0.3048, display_unit: None },
-    Unit { name: "ft/s2", m: 1, s: -2, rad: 0, factor: 0.3048, display_unit: None },
-    Unit { name: "rad", m: 0, s: 0, rad: 1, factor: 1.0, display_unit: Some(("deg", DEGREES_PER_RADIAN)) },
-    Unit { name: "rad/s", m: 0, s: -1, rad: 1, factor: 1.0, display_unit: Some(("deg/s", DEGREES_PER_RADIAN)) },
-    Unit { name: "rad/s2", m: 0, s: -2, rad: 1, factor: 1.0, display_unit: Some(("deg/s2", DEGREES_PER_RADIAN)) },
-    Unit { name: "s", m: 0, s: 1, rad: 0, factor: 1.0, display_unit: None },
-    Unit { name: "1/s", m: 0, s: -1, rad: 0, factor: 1.0, display_unit: None },
+    Unit::simple("ft/s", 1, -1, 0, 0.3048),
+    Unit::simple("ft", 1, 0, 0, 0.3048),
+    Unit::simple("ft/s2", 1, -2, 0, 0.3048),
+    displayed("rad", 0, 0, 1, &[degrees("deg")]),
+    displayed("rad/s", 0, -1, 1, &[degrees("deg/s")]),
+    displayed("rad/s2", 0, -2, 1, &[degrees("deg/s2")]),
+    Unit::simple("s", 0, 1, 0, 1.0),
+    Unit::simple("1/s", 0, -1, 0, 1.0),
     // LQR weights: the cost x'Qx + d'Rd is dimensionless, so Q[i] is in
     // 1/(unit of state i)^2 and R[i] in 1/rad^2.
-    Unit { name: "s2/ft2", m: -2, s: 2, rad: 0, factor: 1.0 / (0.3048 * 0.3048), display_unit: None },
-    Unit { name: "1/rad2", m: 0, s: 0, rad: -2, factor: 1.0, display_unit: None },
-    Unit { name: "s2/rad2", m: 0, s: 2, rad: -2, factor: 1.0, display_unit: None },
+    Unit::simple("s2/ft2", -2, 2, 0, 1.0 / (0.3048 * 0.3048)),
+    Unit::simple("1/rad2", 0, 0, -2, 1.0),
+    Unit::simple("s2/rad2", 0, 2, -2, 1.0),
     // LQR gains: rad of control per unit of state.
-    Unit { name: "rad.s/ft", m: -1, s: 1, rad: 1, factor: 1.0 / 0.3048, display_unit: None },
-    Unit { name: "rad/rad", m: 0, s: 0, rad: 0, factor: 1.0, display_unit: None },
+    Unit::simple("rad.s/ft", -1, 1, 1, 1.0 / 0.3048),
+    Unit::simple("rad/rad", 0, 0, 0, 1.0),
     // Dimensionless factors: the uncertainty scales (issue 18).
-    Unit { name: "1", m: 0, s: 0, rad: 0, factor: 1.0, display_unit: None },
+    Unit::simple("1", 0, 0, 0, 1.0),
 ];
+
+/// Who makes this product's FMUs (`fmiModelDescription`'s attributes).
+pub const AUTHORSHIP: fmukit::Authorship = fmukit::Authorship {
+    author: Some("heli-fmu"),
+    version: Some(env!("CARGO_PKG_VERSION")),
+    license: Some("MIT"),
+    copyright: None,
+    generation_tool: Some("heli-fmu build.rs"),
+};
+
+/// The serialized FMU states of this product: `HELIFMU\0`, layout version 3
+/// (docs/SAVED_STATE.md; version 3: fmukit's instance data carries the time).
+pub const STATE_MAGIC: [u8; 8] = *b"HELIFMU\0";
+pub const STATE_VERSION: u32 = 3;
 
 /// The unit of a gain from a signal in `unit` to a control in rad: rad/`unit`.
 pub fn gain_unit(unit: &str) -> &'static str {

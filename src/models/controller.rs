@@ -4,17 +4,16 @@
 //! and the outputs are the commands in flight (one sample of delay).
 
 use super::simulated::{Simulated, SimulationModel};
+use super::staged::Staged;
 use crate::control::digital::ControlDelay;
-use crate::description::{self, Description};
+use crate::description::{self, ModelInfo};
 use crate::sim::{Config, ControllerType};
 
 /// The kind of [`HelicopterController`].
 pub struct SplitController;
 
 impl Simulated for SplitController {
-    fn description() -> &'static Description {
-        description::controller()
-    }
+    const INFO: &'static ModelInfo = &description::controller::INFO;
 
     fn base_config() -> Config {
         Config {
@@ -26,5 +25,5 @@ impl Simulated for SplitController {
     }
 }
 
-/// A running `HelicopterController.fmu`.
-pub type HelicopterController = SimulationModel<SplitController>;
+/// A `HelicopterController.fmu`.
+pub type HelicopterController = Staged<SimulationModel<SplitController>>;

@@ -3,16 +3,15 @@
 //! configuration (and the digital controller), as one FMU.
 
 use super::simulated::{Simulated, SimulationModel};
-use crate::description::{self, Description};
+use super::staged::Staged;
+use crate::description::{self, ModelInfo};
 
 /// The kind of [`Helicopter`].
 pub struct Monolith;
 
 impl Simulated for Monolith {
-    fn description() -> &'static Description {
-        description::helicopter()
-    }
+    const INFO: &'static ModelInfo = &description::helicopter::INFO;
 }
 
-/// A running `Helicopter.fmu`.
-pub type Helicopter = SimulationModel<Monolith>;
+/// A `Helicopter.fmu`.
+pub type Helicopter = Staged<SimulationModel<Monolith>>;

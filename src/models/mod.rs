@@ -1,38 +1,64 @@
-//! The FMUs this library serves, each a [`crate::fmu::model::Model`] behind
-//! the C ABIs of [`crate::fmi2`] and [`crate::fmi3`]. One shared library
-//! carries them all; each `.fmu` packs a copy of it with its own
-//! `modelDescription.xml`, and the GUID (FMI 2.0) or instantiation token
-//! (FMI 3.0) the importer passes picks the model.
+//! The FMUs this library serves, each a model behind fmukit's C ABIs of
+//! both editions (registered in `lib.rs`). One shared library carries them
+//! all; each `.fmu` packs a copy of it with its own `modelDescription.xml`,
+//! and the GUID (FMI 2.0) or instantiation token (FMI 3.0) the importer
+//! passes picks the model.
+//!
+//! Each model is a [`staged::StagedModel`] (parameters and inputs staged
+//! until initialization builds the running model) behind [`staged::Staged`],
+//! which implements fmukit's traits.
 
 pub mod controller;
 pub mod helicopter;
 pub mod plant;
 pub mod simulated;
+pub mod staged;
 pub mod turbulence;
 
-use crate::fmu::registry::{self, Entry, Registry};
-use crate::fmu::Edition;
+use crate::description::{self, Description};
 
 pub use controller::HelicopterController;
 pub use helicopter::Helicopter;
 pub use plant::HelicopterPlant;
 pub use turbulence::TurbulenceModel;
 
-/// Every FMU, in packaging order: the product's registry, which `lib.rs`
-/// hands to the ABIs.
-pub static ALL: [Entry; 4] = [
-    Entry::of::<Helicopter>(),
-    Entry::of::<HelicopterPlant>(),
-    Entry::of::<HelicopterController>(),
-    Entry::of::<TurbulenceModel>(),
-];
+/// `Turbulence.fmu`'s model behind fmukit.
+pub type TurbulenceFmu = staged::Staged<TurbulenceModel>;
 
-/// The registry of [`ALL`].
-pub const REGISTRY: Registry = &ALL;
+/// The registrations of this library's FMUs, in packaging order (`lib.rs`
+/// exports them): what each offers, checked by the compiler against the
+/// traits its model implements.
+pub const HELICOPTER: fmukit::Fmu =
+    fmukit::fmu::<Helicopter>().co_simulation().model_exchange().derivatives().fmu_states().build();
+pub const PLANT: fmukit::Fmu =
+    fmukit::fmu::<HelicopterPlant>().co_simulation().model_exchange().derivatives().fmu_states().build();
+pub const CONTROLLER: fmukit::Fmu =
+    fmukit::fmu::<HelicopterController>().co_simulation().scheduled_execution().derivatives().fmu_states().build();
+pub const TURBULENCE: fmukit::Fmu = fmukit::fmu::<TurbulenceFmu>().co_simulation().derivatives().fmu_states().build();
+
+/// One FMU of the library, as the tests and tools list them.
+#[derive(Clone, Copy)]
+pub struct Entry {
+    description: fn() -> &'static Description,
+}
+
+impl Entry {
+    pub fn description(&self) -> &'static Description {
+        (self.description)()
+    }
+}
+
+/// Every FMU, in packaging order.
+pub static ALL: [Entry; 4] = [
+    Entry { description: description::helicopter },
+    Entry { description: description::plant },
+    Entry { description: description::controller },
+    Entry { description: description::turbulence },
+];
 
 /// The FMU whose FMI 2.0 GUID is `guid`.
 pub fn by_guid(guid: &str) -> Option<Entry> {
-    registry::find(REGISTRY, Edition::Fmi2, guid)
+    ALL.into_iter().find(|entry| entry.description().guid == guid)
 }
 
 /// The FMU called `model_identifier`.

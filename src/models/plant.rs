@@ -5,21 +5,20 @@
 //! control inputs in the place of the pilot's.
 
 use super::simulated::{Simulated, SimulationModel};
-use crate::description::{self, Description};
+use super::staged::Staged;
+use crate::description::{self, ModelInfo};
 use crate::sim::Config;
 
 /// The kind of [`HelicopterPlant`].
 pub struct OpenLoopPlant;
 
 impl Simulated for OpenLoopPlant {
-    fn description() -> &'static Description {
-        description::plant()
-    }
+    const INFO: &'static ModelInfo = &description::plant::INFO;
 
     fn base_config() -> Config {
         Config { controller_enabled: false, ..Config::default() }
     }
 }
 
-/// A running `HelicopterPlant.fmu`.
-pub type HelicopterPlant = SimulationModel<OpenLoopPlant>;
+/// A `HelicopterPlant.fmu`.
+pub type HelicopterPlant = Staged<SimulationModel<OpenLoopPlant>>;

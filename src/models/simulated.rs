@@ -6,22 +6,24 @@
 
 use std::marker::PhantomData;
 
+use super::staged::StagedModel;
 use crate::control::digital::ControlDelay;
 use crate::control::tracking::{self, References, TrackingLaw, N_REFERENCES};
 use crate::description::{
-    self, Binding, Description, Variable, CONTROLLER_TYPE, FLIGHT_CONDITION, MODEL_VARIANT, TRACKING_LAW, WEIGHT_SET,
+    self, Binding, ModelInfo, Variable, CONTROLLER_TYPE, FLIGHT_CONDITION, MODEL_VARIANT, TRACKING_LAW, WEIGHT_SET,
 };
-use crate::fmu::model::{EventUpdate, Model, ModelResult, Value};
 use crate::model::layout::{N_INPUTS, N_STATES};
 use crate::model::{FlightCondition, Variant};
 use crate::sim::noise::Pcg32;
 use crate::sim::snapshot::{self, DigitalState, DynamicState, Snapshot};
 use crate::sim::{Config, ControllerType, Inputs, Simulation, WeightSet};
+use fmukit::codec::{Reader, Writer};
+use fmukit::{EventUpdate, ModelResult, Value};
 
 /// What one simulation-backed FMU is.
 pub trait Simulated: Send + Sync + 'static {
-    /// Its table of variables and generated description.
-    fn description() -> &'static Description;
+    /// Its table of variables.
+    const INFO: &'static ModelInfo;
     /// The configuration its parameters start from (before the table's start values).
     fn base_config() -> Config {
         Config::default()
@@ -105,14 +107,12 @@ fn unknown(variable: &Variable) -> String {
     format!("internal error: {} has no binding in this FMU", variable.name)
 }
 
-impl<T: Simulated> Model for SimulationModel<T> {
+impl<T: Simulated> StagedModel for SimulationModel<T> {
     type Parameters = Config;
     type Inputs = Inputs;
     type Saved = Snapshot;
 
-    fn description() -> &'static Description {
-        T::description()
-    }
+    const INFO: &'static ModelInfo = T::INFO;
 
     fn defaults() -> (Config, Inputs) {
         (T::base_config(), Inputs::default())
@@ -170,7 +170,7 @@ impl<T: Simulated> Model for SimulationModel<T> {
         Ok(())
     }
 
-    fn load(c: &Config, inputs: &Inputs, variable: &Variable) -> ModelResult<Value> {
+    fn load(c: &Config, inputs: &Inputs, variable: &Variable) -> ModelResult<Value<'static>> {
         Ok(match variable.binding {
             Binding::FlightCondition => Value::Integer(FLIGHT_CONDITION.value_of(c.flight.name())),
             Binding::ModelVariant => Value::Integer(MODEL_VARIANT.value_of(c.variant.name())),
@@ -233,7 +233,7 @@ impl<T: Simulated> Model for SimulationModel<T> {
         self.sim.set_inputs(*inputs).map_err(|e| e.to_string())
     }
 
-    fn read(&mut self, variable: &Variable) -> ModelResult<Value> {
+    fn read(&mut self, variable: &Variable) -> ModelResult<Value<'static>> {
         let sim = &self.sim;
         let value = match variable.binding {
             Binding::State(k) => sim.state()[k],
@@ -328,8 +328,9 @@ impl<T: Simulated> Model for SimulationModel<T> {
         (saved.config.clone(), saved.dynamic.inputs)
     }
 
-    fn saved_time(saved: &Snapshot) -> f64 {
-        saved.dynamic.time
+    fn saved_start_time(saved: &Snapshot) -> f64 {
+        // The sample schedule's origin is the start time (`save_unstarted` and `Simulation::new`).
+        saved.dynamic.sample_origin
     }
 
     fn restore(current: Option<&Self>, saved: &Snapshot) -> ModelResult<Self> {
@@ -344,12 +345,29 @@ impl<T: Simulated> Model for SimulationModel<T> {
         Ok(SimulationModel::new(sim))
     }
 
-    fn encode(saved: &Snapshot, identity: &str, caller: &[u8]) -> Vec<u8> {
-        snapshot::encode(saved, identity, caller)
+    fn encode(saved: &Snapshot, w: &mut Writer) {
+        snapshot::encode(saved, w)
     }
 
-    fn decode(bytes: &[u8], identity: &str) -> ModelResult<(Snapshot, Vec<u8>)> {
-        snapshot::decode(bytes, identity).map_err(|e| e.to_string())
+    fn decode(r: &mut Reader<'_>) -> ModelResult<Snapshot> {
+        snapshot::decode(r).map_err(|e| e.to_string())
+    }
+
+    fn check_scheduled(c: &Config) -> ModelResult {
+        let table = &description::controller().variables;
+        let Some(clock) = table.clocks().next() else {
+            return Err("this FMU offers no Scheduled Execution (no clock)".into());
+        };
+        let interval = clock.clock.and_then(|a| a.interval).unwrap_or(0.0);
+        if c.sample_period == interval {
+            return Ok(());
+        }
+        Err(format!(
+            "sample_period = {:?}, but the clock \"{}\" declares intervalDecimal = {interval} (intervalVariability = \
+             constant): in Scheduled Execution the sample period is the clock's",
+            Value::Real(c.sample_period),
+            clock.name
+        ))
     }
 
     // ------------------------------------------------------------ Model Exchange
@@ -378,7 +396,7 @@ impl<T: Simulated> Model for SimulationModel<T> {
     /// an integrator's absolute tolerance `rtol · nominal` means the same in
     /// ft/s as in rad.
     fn nominals(_parameters: &Config, out: &mut [f64]) -> ModelResult {
-        let table = &T::description().variables;
+        let table = &fmukit::description::registered::<super::staged::Staged<Self>>()?.variables;
         let states = table.all().iter().filter_map(|v| v.derivative_of).map(|vr| table.by_value_reference(vr));
         for (slot, state) in out.iter_mut().zip(states) {
             *slot = state.and_then(|s| s.nominal).unwrap_or(1.0);
@@ -393,7 +411,7 @@ impl<T: Simulated> Model for SimulationModel<T> {
 
     fn update_discrete_states(&mut self) -> ModelResult<EventUpdate> {
         let next_event_time = self.sim.exchange_event().map_err(|e| e.to_string())?;
-        Ok(EventUpdate { states_changed: false, next_event_time })
+        Ok(EventUpdate { next_event_time, ..EventUpdate::default() })
     }
 
     fn enter_continuous_time_mode(&mut self) -> ModelResult {
@@ -441,7 +459,7 @@ impl<T: Simulated> Model for SimulationModel<T> {
 /// Model Exchange helpers of [`SimulationModel`].
 impl<T: Simulated> SimulationModel<T> {
     /// `der(x_k)` as read by `fmi2GetReal`.
-    fn read_derivative(&self, k: usize) -> ModelResult<Value> {
+    fn read_derivative(&self, k: usize) -> ModelResult<Value<'static>> {
         let mut dx = [0.0; N_STATES];
         self.sim.exchange_derivatives(&mut dx);
         dx.get(k).map(|&v| Value::Real(v)).ok_or_else(|| format!("state index {k} out of range"))
@@ -454,9 +472,9 @@ impl<T: Simulated> SimulationModel<T> {
             // The plant's control inputs are the applied controls (open loop).
             Binding::Control(j) => (c == j) as u8 as f64,
             Binding::Gust(_) => 0.0,
-            _ => T::description()
-                .variables
-                .all()
+            _ => fmukit::description::registered::<super::staged::Staged<Self>>()
+                .map(|d| d.variables.all())
+                .unwrap_or_default()
                 .iter()
                 .find(|v| v.binding == Binding::Control(c) && v.causality == description::Causality::Output)
                 .map_or(0.0, |output| self.partial(output, known)),
@@ -511,7 +529,7 @@ pub fn store_digital_parameter(config: &mut Config, variable: &Variable, value: 
 }
 
 /// The inverse of [`store_digital_parameter`].
-pub fn load_digital_parameter(c: &Config, variable: &Variable) -> ModelResult<Value> {
+pub fn load_digital_parameter(c: &Config, variable: &Variable) -> ModelResult<Value<'static>> {
     Ok(match variable.binding {
         Binding::ControllerType => Value::Integer(CONTROLLER_TYPE.value_of(c.controller_type.name())),
         Binding::SamplePeriod => Value::Real(c.sample_period),

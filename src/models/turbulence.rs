@@ -1,11 +1,12 @@
 //! `Turbulence.fmu`: the Dryden generator of [`crate::turbulence`] behind the
 //! FMI layer. No inputs; the gusts are outputs, exact at any step size.
 
-use crate::codec::{open, seal, Writer};
-use crate::description::{self, Binding, Description, Variable};
-use crate::fmu::model::{Model, ModelResult, Value};
+use super::staged::StagedModel;
+use crate::description::{Binding, ModelInfo, Variable};
 use crate::turbulence::snapshot::{read, read_parameters, write, write_parameters};
 use crate::turbulence::{Turbulence, TurbulenceParameters, TurbulenceSnapshot};
+use fmukit::codec::{Reader, Writer};
+use fmukit::{ModelResult, Value};
 
 /// A running `Turbulence.fmu`.
 #[derive(Debug, Clone)]
@@ -25,14 +26,12 @@ fn unknown(variable: &Variable) -> String {
     format!("internal error: {} has no binding in Turbulence.fmu", variable.name)
 }
 
-impl Model for TurbulenceModel {
+impl StagedModel for TurbulenceModel {
     type Parameters = TurbulenceParameters;
     type Inputs = ();
     type Saved = SavedTurbulence;
 
-    fn description() -> &'static Description {
-        description::turbulence()
-    }
+    const INFO: &'static ModelInfo = &crate::description::turbulence::INFO;
 
     fn defaults() -> (TurbulenceParameters, ()) {
         (TurbulenceParameters::default(), ())
@@ -61,7 +60,7 @@ impl Model for TurbulenceModel {
         Err(unknown(variable))
     }
 
-    fn load(p: &TurbulenceParameters, _: &(), variable: &Variable) -> ModelResult<Value> {
+    fn load(p: &TurbulenceParameters, _: &(), variable: &Variable) -> ModelResult<Value<'static>> {
         Ok(match variable.binding {
             Binding::Altitude => Value::Real(p.altitude),
             Binding::Airspeed => Value::Real(p.airspeed),
@@ -96,7 +95,7 @@ impl Model for TurbulenceModel {
         Ok(())
     }
 
-    fn read(&mut self, variable: &Variable) -> ModelResult<Value> {
+    fn read(&mut self, variable: &Variable) -> ModelResult<Value<'static>> {
         let scales = self.generator.scales();
         Ok(Value::Real(match variable.binding {
             Binding::Gust(k) => self.generator.gusts()[k],
@@ -132,8 +131,8 @@ impl Model for TurbulenceModel {
         (saved.parameters, ())
     }
 
-    fn saved_time(saved: &SavedTurbulence) -> f64 {
-        saved.running.map_or(saved.start_time, |s| s.time)
+    fn saved_start_time(saved: &SavedTurbulence) -> f64 {
+        saved.start_time
     }
 
     fn restore(_: Option<&Self>, saved: &SavedTurbulence) -> ModelResult<Self> {
@@ -141,23 +140,20 @@ impl Model for TurbulenceModel {
         Ok(TurbulenceModel { generator: Turbulence::from_snapshot(&snapshot).map_err(|e| e.to_string())? })
     }
 
-    fn encode(saved: &SavedTurbulence, identity: &str, caller: &[u8]) -> Vec<u8> {
-        let mut w = Writer::default();
-        write_parameters(&mut w, &saved.parameters);
+    fn encode(saved: &SavedTurbulence, w: &mut Writer) {
+        write_parameters(w, &saved.parameters);
         w.f64(saved.start_time);
         w.bool(saved.running.is_some());
         if let Some(snapshot) = &saved.running {
-            write(&mut w, snapshot);
+            write(w, snapshot);
         }
-        seal(identity, caller, &w.0)
     }
 
-    fn decode(bytes: &[u8], identity: &str) -> ModelResult<(SavedTurbulence, Vec<u8>)> {
+    fn decode(r: &mut Reader<'_>) -> ModelResult<SavedTurbulence> {
         let failed = |e: crate::codec::DecodeError| e.to_string();
-        let (caller, mut r) = open(bytes, identity).map_err(failed)?;
-        let parameters = read_parameters(&mut r).map_err(failed)?;
+        let parameters = read_parameters(r).map_err(failed)?;
         let start_time = r.f64().map_err(failed)?;
-        let running = if r.bool("running").map_err(failed)? { Some(read(&mut r).map_err(failed)?) } else { None };
+        let running = if r.bool("running").map_err(failed)? { Some(read(r).map_err(failed)?) } else { None };
         // Before initialization the FMU holds values it accepted one by one
         // and checks their combination at start; a running state, all of it.
         let checked = if running.is_some() { parameters.validate() } else { parameters.validate_each() };
@@ -166,6 +162,6 @@ impl Model for TurbulenceModel {
         if !start_time.is_finite() || running.is_some_and(|s| s.parameters != parameters || s.origin != start_time) {
             return Err("serialized state is inconsistent: its parameters or start time disagree".into());
         }
-        Ok((SavedTurbulence { parameters, start_time, running }, caller))
+        Ok(SavedTurbulence { parameters, start_time, running })
     }
 }

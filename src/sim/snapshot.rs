@@ -115,27 +115,22 @@ impl DynamicState {
     }
 }
 
-use crate::codec::{code_of, decode_code, open, seal, Reader, Writer};
-pub use crate::codec::{DecodeError, MAX_CALLER_BYTES};
+pub use crate::codec::DecodeError;
+use crate::codec::{code_of, decode_code, Reader, Writer};
 
-/// Serialises `snapshot` for the model `identity` (its GUID); `caller` is the
-/// caller's own data (the FMI layer stores its state-machine state there), at
-/// most [`MAX_CALLER_BYTES`].
-pub fn encode(snapshot: &Snapshot, identity: &str, caller: &[u8]) -> Vec<u8> {
-    let mut w = Writer(Vec::with_capacity(800));
-    write_config(&mut w, &snapshot.config);
-    write_dynamic(&mut w, &snapshot.dynamic);
-    seal(identity, caller, &w.0)
+/// Writes `snapshot`'s bytes (fmukit seals them in its envelope).
+pub fn encode(snapshot: &Snapshot, w: &mut Writer) {
+    write_config(w, &snapshot.config);
+    write_dynamic(w, &snapshot.dynamic);
 }
 
-/// The inverse of [`encode`], for the model `identity`: the snapshot and the caller data.
-pub fn decode(bytes: &[u8], identity: &str) -> Result<(Snapshot, Vec<u8>), DecodeError> {
-    let (caller, mut r) = open(bytes, identity)?;
-    let config = read_config(&mut r)?;
-    let dynamic = read_dynamic(&mut r)?;
+/// The inverse of [`encode`], validated.
+pub fn decode(r: &mut Reader<'_>) -> Result<Snapshot, DecodeError> {
+    let config = read_config(r)?;
+    let dynamic = read_dynamic(r)?;
     dynamic.validate(&config)?;
     r.finish()?;
-    Ok((Snapshot { config, dynamic }, caller))
+    Ok(Snapshot { config, dynamic })
 }
 
 /// The parameters, in blob order.
@@ -240,3 +235,20 @@ const TRACKING_CODES: [(u8, TrackingLaw); 2] = [(1, TrackingLaw::Feedforward), (
 const CONTROLLER_CODES: [(u8, ControllerType); 2] = [(1, ControllerType::Continuous), (2, ControllerType::Digital)];
 const DELAY_CODES: [(u8, ControlDelay); 2] = [(0, ControlDelay::None), (1, ControlDelay::OneSample)];
 const WEIGHT_CODES: [(u8, WeightSet); 2] = [(1, WeightSet::Custom), (2, WeightSet::Bryson)];
+
+/// `snapshot` in fmukit's envelope with this product's magic and format
+/// version, for the identity `identity` and `caller`'s instance data: what a
+/// serialised FMU state of these FMUs holds (tests and tools of the layout).
+pub fn seal(snapshot: &Snapshot, identity: &str, caller: &[u8]) -> Vec<u8> {
+    use crate::description::vocabulary::{STATE_MAGIC, STATE_VERSION};
+    let mut w = Writer(Vec::with_capacity(800));
+    encode(snapshot, &mut w);
+    fmukit::codec::seal(STATE_MAGIC, STATE_VERSION, identity, caller, &w.0)
+}
+
+/// The inverse of [`seal`]: the validated snapshot and the instance data.
+pub fn open(bytes: &[u8], identity: &str) -> Result<(Snapshot, Vec<u8>), DecodeError> {
+    use crate::description::vocabulary::{STATE_MAGIC, STATE_VERSION};
+    let (caller, mut r) = fmukit::codec::open(bytes, STATE_MAGIC, STATE_VERSION, identity)?;
+    Ok((decode(&mut r)?, caller))
+}

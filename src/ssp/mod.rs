@@ -140,7 +140,8 @@ impl Connector {
             ValueType::Real => SignalType::Real,
             ValueType::Integer => SignalType::Integer,
             ValueType::Boolean => SignalType::Boolean,
-            ValueType::Enumeration(_) => return None,
+            // Enumerations (libcosim ignores them) and the types of FMI 3.0 only.
+            _ => return None,
         };
         Some(Connector {
             name: v.name.clone(),
@@ -258,16 +259,16 @@ impl From<&description::Unit> for Unit {
     fn from(u: &description::Unit) -> Unit {
         Unit {
             name: u.name.to_string(),
-            kg: 0,
-            m: u.m,
-            s: u.s,
-            a: 0,
-            k: 0,
-            mol: 0,
-            cd: 0,
-            rad: u.rad,
-            factor: u.factor,
-            offset: 0.0,
+            kg: u.base.kg,
+            m: u.base.m,
+            s: u.base.s,
+            a: u.base.a,
+            k: u.base.k,
+            mol: u.base.mol,
+            cd: u.base.cd,
+            rad: u.base.rad,
+            factor: u.base.factor,
+            offset: u.base.offset,
         }
     }
 }

@@ -28,7 +28,7 @@ pub mod filter;
 pub mod snapshot;
 
 pub use dryden::{DrydenScales, TurbulenceParameters};
-pub use snapshot::{decode, encode, TurbulenceSnapshot};
+pub use snapshot::{open, seal, TurbulenceSnapshot};
 
 use crate::sim::noise::Pcg32;
 use crate::sim::schedule::check_resolvable;

@@ -1,6 +1,6 @@
 //! The saved state of a turbulence generator, and its serialised form.
 //!
-//! Plain, pointer-free, little-endian data in `codec::seal`'s envelope:
+//! Plain, pointer-free, little-endian data (fmukit seals it in its envelope):
 //! `magic | format version | identity (the GUID) | caller data | parameters |
 //! dynamic state | FNV-1a 64 checksum`. A blob is checked (length, magic,
 //! version, checksum, identity) and then validated ([`TurbulenceSnapshot::validate`])
@@ -9,8 +9,8 @@
 
 use super::dryden::TurbulenceParameters;
 use super::filter::FilterState;
-pub use crate::codec::{fnv1a64, DecodeError, MAX_CALLER_BYTES};
-use crate::codec::{open, seal, Reader, Writer};
+pub use crate::codec::{fnv1a64, DecodeError};
+use crate::codec::{Reader, Writer};
 use crate::sim::noise::Pcg32;
 
 /// Everything a [`super::Turbulence`] needs to continue bit for bit.
@@ -67,24 +67,6 @@ impl TurbulenceSnapshot {
     }
 }
 
-/// Serialises `snapshot` for the model `identity` (its GUID); `caller` is the
-/// caller's own data (e.g. the FMI layer's state-machine state), at most
-/// [`MAX_CALLER_BYTES`] (longer data is cut). The envelope is `codec::seal`'s.
-pub fn encode(snapshot: &TurbulenceSnapshot, identity: &str, caller: &[u8]) -> Vec<u8> {
-    let mut w = Writer(Vec::with_capacity(160));
-    write(&mut w, snapshot);
-    seal(identity, caller, &w.0)
-}
-
-/// The inverse of [`encode`] for the model `identity`: the validated snapshot
-/// and the caller data.
-pub fn decode(bytes: &[u8], identity: &str) -> Result<(TurbulenceSnapshot, Vec<u8>), DecodeError> {
-    let (caller, mut r) = open(bytes, identity)?;
-    let snapshot = read(&mut r)?;
-    r.finish()?;
-    Ok((snapshot, caller))
-}
-
 /// The parameters, in blob order.
 pub fn write_parameters(w: &mut Writer, p: &TurbulenceParameters) {
     w.f64s(&[p.altitude, p.airspeed, p.wind_20ft, p.sample_period]);
@@ -123,4 +105,23 @@ pub fn read(r: &mut Reader) -> Result<TurbulenceSnapshot, DecodeError> {
     };
     snapshot.validate()?;
     Ok(snapshot)
+}
+
+/// `snapshot` in fmukit's envelope with this product's magic and format
+/// version, for the identity `identity` with `caller`'s instance data (tests
+/// and tools of the layout; the FMU's own blobs are fmukit's).
+pub fn seal(snapshot: &TurbulenceSnapshot, identity: &str, caller: &[u8]) -> Vec<u8> {
+    use crate::description::vocabulary::{STATE_MAGIC, STATE_VERSION};
+    let mut w = Writer(Vec::with_capacity(160));
+    write(&mut w, snapshot);
+    fmukit::codec::seal(STATE_MAGIC, STATE_VERSION, identity, caller, &w.0)
+}
+
+/// The inverse of [`seal`]: the validated snapshot and the instance data.
+pub fn open(bytes: &[u8], identity: &str) -> Result<(TurbulenceSnapshot, Vec<u8>), DecodeError> {
+    use crate::description::vocabulary::{STATE_MAGIC, STATE_VERSION};
+    let (caller, mut r) = fmukit::codec::open(bytes, STATE_MAGIC, STATE_VERSION, identity)?;
+    let snapshot = read(&mut r)?;
+    r.finish()?;
+    Ok((snapshot, caller))
 }

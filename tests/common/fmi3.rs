@@ -203,6 +203,7 @@ pub fn family(t: ValueType) -> Family {
         ValueType::Integer => Family::Int32,
         ValueType::Enumeration(_) => Family::Int64,
         ValueType::Boolean => Family::Boolean,
+        other => panic!("these FMUs have no {other:?} variables"),
     }
 }
 

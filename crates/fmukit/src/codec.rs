@@ -349,7 +349,7 @@ macro_rules! snapshot_fields {
             fn save(&self) -> Self {
                 self.clone()
             }
-            fn restore(&mut self, saved: &Self) -> $crate::ModelResult {
+            fn restore(&mut self, saved: &Self, _initialized: bool) -> $crate::ModelResult {
                 *self = saved.clone();
                 Ok(())
             }

@@ -348,8 +348,9 @@ pub trait Snapshot: Model {
 
     fn save(&self) -> Self::Saved;
 
-    /// Restores `saved`; on error nothing changes.
-    fn restore(&mut self, saved: &Self::Saved) -> ModelResult;
+    /// Restores `saved` (taken after initialization when `initialized`);
+    /// on error nothing changes.
+    fn restore(&mut self, saved: &Self::Saved, initialized: bool) -> ModelResult;
 
     /// Writes `saved`'s bytes (fmukit adds the envelope).
     fn encode(saved: &Self::Saved, out: &mut crate::codec::Writer);

@@ -312,7 +312,7 @@ pub trait SnapshotSlot<M: Model>: 'static {
     const OFFERED: bool;
     type Saved: Clone + Send + 'static;
     fn save(model: &M) -> ModelResult<Self::Saved>;
-    fn restore(model: &mut M, saved: &Self::Saved) -> ModelResult;
+    fn restore(model: &mut M, saved: &Self::Saved, initialized: bool) -> ModelResult;
     fn encode(saved: &Self::Saved, w: &mut Writer);
     fn decode(r: &mut Reader<'_>) -> ModelResult<Self::Saved>;
 }
@@ -323,7 +323,7 @@ impl<M: Model> SnapshotSlot<M> for Off {
     fn save(_: &M) -> ModelResult<()> {
         not_offered("FMU states (canGetAndSetFMUstate = false)")
     }
-    fn restore(_: &mut M, _: &()) -> ModelResult {
+    fn restore(_: &mut M, _: &(), _: bool) -> ModelResult {
         not_offered("FMU states (canGetAndSetFMUstate = false)")
     }
     fn encode(_: &(), _: &mut Writer) {}
@@ -338,8 +338,8 @@ impl<M: Snapshot> SnapshotSlot<M> for On {
     fn save(model: &M) -> ModelResult<M::Saved> {
         Ok(model.save())
     }
-    fn restore(model: &mut M, saved: &M::Saved) -> ModelResult {
-        model.restore(saved)
+    fn restore(model: &mut M, saved: &M::Saved, initialized: bool) -> ModelResult {
+        model.restore(saved, initialized)
     }
     fn encode(saved: &M::Saved, w: &mut Writer) {
         M::encode(saved, w)

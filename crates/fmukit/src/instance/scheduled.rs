@@ -13,7 +13,7 @@
 use super::{allowed, CallError, CallResult, Instance, Interface};
 use crate::model::Model;
 use crate::slots::{Capabilities, ScheduledSlot};
-use crate::variables::{Causality, IntervalVariability, ValueType, Variable};
+use crate::variables::{Causality, ClockAttributes, IntervalVariability, ValueType, Variable};
 
 /// Ticks closer than this fraction of the interval to the grid are on it.
 const TICK_TOLERANCE: f64 = 1e-9;
@@ -73,8 +73,17 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             }
         }
         let tick = self.tick_of(variable, time, last)?;
-        ScheduledSlotCall::<M, C>::activate(&mut self.model, variable, time)?;
-        let activation = Activation { clock, time, tick };
+        // A tick of a constant clock is its grid instant exactly (the
+        // importer's time may differ from it by rounding).
+        let instant = match (tick, variable.clock) {
+            (Some(k), Some(ClockAttributes { interval: Some(interval), shift, .. })) => {
+                self.start_time + shift.unwrap_or(0.0) + k as f64 * interval
+            }
+            _ => time,
+        };
+        ScheduledSlotCall::<M, C>::activate(&mut self.model, variable, instant)?;
+        self.time = instant;
+        let activation = Activation { clock, time: instant, tick };
         match self.activations.iter_mut().find(|a| a.clock == clock) {
             Some(slot) => *slot = activation,
             None => self.activations.push(activation),

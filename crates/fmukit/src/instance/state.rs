@@ -79,7 +79,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                 self.options.interface.name()
             )));
         }
-        C::St::restore(&mut self.model, &saved.model)?;
+        C::St::restore(&mut self.model, &saved.model, saved.phase.is_running())?;
         self.phase = saved.phase;
         self.start_time = saved.start_time;
         self.stop_time = saved.stop_time;

@@ -1,22 +1,10 @@
-//! `documentation/index.html` of the `.fmu`: a short hand-written introduction
-//! followed by the variable table, generated from the same table as the XML so
-//! the two cannot disagree. Each edition of FMI gets its page: the FMI 3.0 one
-//! lists the FMI 3.0 variables (arrays as one row) and explains the arrays.
-
-use std::fmt::Write as _;
-
-use super::Edition;
-use crate::description::arrays::array_description;
-use crate::description::{Causality, Description, Fmi3Variable, Start, ValueType, Variable, Variables};
-
-const STYLE: &str = "body{font-family:sans-serif;max-width:60em;margin:2em auto;padding:0 1em;line-height:1.4}\
-table{border-collapse:collapse;font-size:90%}th,td{border:1px solid #ccc;padding:2px 6px;text-align:left;\
-vertical-align:top}th{background:#eee}code{background:#f4f4f4}";
+//! The hand-written parts of each FMU's `documentation/index.html` (fmukit-build
+//! generates the variable tables from the same tables as the XML).
 
 /// Hand-written part of `Helicopter.fmu`'s page: what the model is, its variants, known discrepancies with
 /// the paper (explained in full in the repository's `docs/MODEL.md`; the paper's
 /// data in `data/`), and how to use it.
-const HELICOPTER: &str = r#"<p>A linear model of the Yamaha R-50 small-scale helicopter with an LQR
+pub const HELICOPTER: &str = r#"<p>A linear model of the Yamaha R-50 small-scale helicopter with an LQR
 controller, after H. R. Dharmayanda, T. Kang, Y. J. Lee, S. Sung, <cite>Analysis of Stability,
 Response and LQR Controller Design of a Small-Scale Helicopter Dynamics</cite>. The 13 states
 <code>x = [u v p q phi theta a b w r r_fb c d]</code> and the 4 controls
@@ -109,7 +97,7 @@ digital law). The continuous closed loop is stiff (poles to &minus;3.7e5 rad/s):
 "#;
 
 /// `HelicopterPlant.fmu`'s page.
-const PLANT: &str = r#"<p>The open-loop Yamaha R-50 linear model of H. R. Dharmayanda, T. Kang,
+pub const PLANT: &str = r#"<p>The open-loop Yamaha R-50 linear model of H. R. Dharmayanda, T. Kang,
 Y. J. Lee, S. Sung, <cite>Analysis of Stability, Response and LQR Controller Design of a
 Small-Scale Helicopter Dynamics</cite> (Table 3, eq. 11, Mettler's identified structure),
 for a controller of yours or <code>HelicopterController.fmu</code>.</p>
@@ -130,7 +118,7 @@ message and changes nothing.</li>
 "#;
 
 /// `HelicopterController.fmu`'s page.
-const CONTROLLER: &str = r#"<p>The digital LQR flight controller for the Yamaha R-50 linear model
+pub const CONTROLLER: &str = r#"<p>The digital LQR flight controller for the Yamaha R-50 linear model
 of Dharmayanda et al.: designed at initialization for the plant of <code>flight_condition</code>
 and <code>model_variant</code> (Table 3) as the sampled-data equivalent of the continuous cost
 (zero-order hold, Van Loan's weights, discrete Riccati equation), with one sample of
@@ -157,7 +145,7 @@ The repository's <code>docs/CONTROLLER.md</code> describes the law, the weights 
 "#;
 
 /// `Turbulence.fmu`'s page.
-const TURBULENCE: &str = r#"<p>Dryden turbulence after MIL-F-8785C / MIL-HDBK-1797, low-altitude
+pub const TURBULENCE: &str = r#"<p>Dryden turbulence after MIL-F-8785C / MIL-HDBK-1797, low-altitude
 model: gust velocities <code>u_gust v_gust w_gust</code> (ft/s, body axes) for a vehicle flying
 at <code>airspeed</code> through frozen turbulence at <code>altitude</code>, with intensities from
 the wind at 20 ft.</p>
@@ -176,29 +164,17 @@ outside Taylor's frozen-turbulence hypothesis).</li>
 </ul>
 "#;
 
-/// The title and hand-written introduction of each FMU's page.
-fn introduction(model_identifier: &str) -> (&'static str, &'static str) {
-    match model_identifier {
-        "Helicopter" => ("Yamaha R-50 helicopter with LQR", HELICOPTER),
-        "HelicopterPlant" => ("Yamaha R-50 helicopter, open-loop plant", PLANT),
-        "HelicopterController" => ("digital LQR flight controller for the Yamaha R-50", CONTROLLER),
-        "Turbulence" => ("Dryden turbulence", TURBULENCE),
-        _ => ("", ""),
-    }
-}
-
-/// What the FMI 3.0 page says before the introduction: the introduction names
-/// the FMI 2.0 functions, and FMI 3.0 has its own for the same behaviour.
-const FMI3_EDITION_NOTE: &str = r#"<p>This is the FMI 3.0 edition of the FMU: the same model, the same
+/// What every FMI 3.0 page adds: the note before the introduction, the
+/// section on arrays after it (fmukit-build splits at the first `<h2>`).
+pub const FMI3: &str = concat!(
+    r#"<p>This is the FMI 3.0 edition of the FMU: the same model, the same
 shared library and the same results as the FMI 2.0 edition. The notes below name the FMI 2.0
 functions; in FMI 3.0 the same behaviour is reached through their FMI 3.0 counterparts
 (<code>fmi3GetFMUState</code>, <code>fmi3SerializeFMUState</code>,
 <code>fmi3GetDirectionalDerivative</code>, <code>fmi3UpdateDiscreteStates</code>, &hellip;), and
 status <code>fmi2Error</code> is <code>fmi3Error</code>.</p>
-"#;
-
-/// The FMI 3.0 page's section on the array variables.
-const FMI3_ARRAYS: &str = r#"<h2>Array variables</h2>
+"#,
+    r#"<h2>Array variables</h2>
 <p>Where the FMI 2.0 edition has one scalar per element (<code>Q[1]</code> &hellip;
 <code>Q[13]</code>, <code>K[1,1]</code> &hellip; <code>K[4,13]</code>), the FMI 3.0 edition has
 one array variable (<code>Q</code> with <code>&lt;Dimension start="13"/&gt;</code>, <code>K</code>
@@ -208,170 +184,5 @@ set it whole, elements in row-major order (<code>K[1,1]</code>, <code>K[1,2]</co
 array has one unit: the weights and gains, whose unit varies with the state they weigh, declare
 none (their description gives the unit of each element). A dependency on an array in
 <code>ModelStructure</code> is a dependency on all its elements.</p>
-"#;
-
-/// The complete HTML page of the FMU `description` in `edition`.
-pub fn index_html(description: &Description, edition: Edition) -> String {
-    let identifier = description.model_identifier();
-    let (title, introduction) = introduction(identifier);
-    let interfaces =
-        if description.info().model_exchange { "Model Exchange and Co-Simulation" } else { "Co-Simulation" };
-    // The FMI 2.0 page stays as it was before FMI 3.0 came: only the FMI 3.0 title names its edition.
-    let (title_suffix, edition_note, identity) = match edition {
-        Edition::Fmi2 => ("", "", format!("GUID <code>{}</code>", description.guid)),
-        Edition::Fmi3 => (
-            " (FMI 3.0)",
-            FMI3_EDITION_NOTE,
-            format!("Instantiation token <code>{}</code>", description.fmi3.instantiation_token),
-        ),
-    };
-    let mut html = String::new();
-    // Writing into a String cannot fail.
-    let _ = write!(
-        html,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>{identifier} FMU{title_suffix}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n\
-         <h1>{identifier}: {title} ({edition} {interfaces})</h1>\n\
-         {edition_note}{introduction}\n",
-        edition = edition.label(),
-    );
-    if edition == Edition::Fmi3 {
-        html.push_str(FMI3_ARRAYS);
-    }
-    let _ = write!(html, "<h2>Variables</h2>\n<p>{identity}, version {}.</p>\n", env!("CARGO_PKG_VERSION"));
-    match edition {
-        Edition::Fmi2 => html.push_str(&variable_table(description.variables.all())),
-        Edition::Fmi3 => html.push_str(&fmi3_variable_table(&description.variables, &description.fmi3.variables)),
-    }
-    html.push_str("</body>\n</html>\n");
-    html
-}
-
-/// The FMI 3.0 variables: one row per scalar or array, with the array's
-/// dimensions, FMI 3.0 type names and the start values of every element.
-fn fmi3_variable_table(table: &Variables, variables: &[Fmi3Variable]) -> String {
-    let mut rows = String::from(
-        "<table>\n<tr><th>Name</th><th>Dimensions</th><th>Causality</th><th>Type</th><th>Unit</th><th>Start</th>\
-         <th>Description</th></tr>\n",
-    );
-    for v in variables {
-        let elements: Vec<&Variable> = v.elements.iter().filter_map(|&vr| table.by_value_reference(vr)).collect();
-        let Some(head) = elements.first() else { continue };
-        let dimensions: Vec<String> = v.dimensions.iter().map(usize::to_string).collect();
-        let unit = if elements.iter().all(|e| e.unit == head.unit) { head.unit.unwrap_or("") } else { "per element" };
-        let starts: Vec<String> = elements.iter().map(|e| start(e)).collect();
-        let _ = writeln!(
-            rows,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            escape(&v.name),
-            dimensions.join(" &times; "),
-            causality(head.causality),
-            fmi3_value_type(head.value_type),
-            escape(unit),
-            escape(starts.join(" ").trim()),
-            escape(&array_description(table, v)),
-        );
-    }
-    rows.push_str("</table>\n");
-    rows
-}
-
-fn fmi3_value_type(t: ValueType) -> &'static str {
-    match t {
-        ValueType::Real => "Float64",
-        ValueType::Integer => "Int32",
-        ValueType::Boolean => "Boolean",
-        ValueType::Enumeration(ty) => ty.name,
-    }
-}
-
-fn variable_table(variables: &[Variable]) -> String {
-    let mut rows = String::from(
-        "<table>\n<tr><th>Name</th><th>Causality</th><th>Type</th><th>Unit</th><th>Start</th><th>Description</th></tr>\n",
-    );
-    for v in variables {
-        let _ = writeln!(
-            rows,
-            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            escape(&v.name),
-            causality(v.causality),
-            value_type(v.value_type),
-            escape(v.unit.unwrap_or("")),
-            escape(&start(v)),
-            escape(&v.description),
-        );
-    }
-    rows.push_str("</table>\n");
-    rows
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculated parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::Independent => "independent",
-    }
-}
-
-fn value_type(t: ValueType) -> &'static str {
-    match t {
-        ValueType::Real => "Real",
-        ValueType::Integer => "Integer",
-        ValueType::Boolean => "Boolean",
-        ValueType::Enumeration(ty) => ty.name,
-    }
-}
-
-/// Enumeration starts are shown with their item name (`2 (forward)`).
-fn start(v: &Variable) -> String {
-    match (v.start, v.value_type) {
-        (None, _) => String::new(),
-        (Some(Start::Integer(n)), ValueType::Enumeration(ty)) => match ty.item(n) {
-            Some(item) => format!("{n} ({})", item.name),
-            None => n.to_string(),
-        },
-        (Some(Start::Integer(n)), _) => n.to_string(),
-        (Some(Start::Real(x)), _) => x.to_string(),
-        (Some(Start::Boolean(b)), _) => b.to_string(),
-    }
-}
-
-fn escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for c in text.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            _ => out.push(c),
-        }
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::description::helicopter;
-
-    /// The unit column of the FMI 3.0 table: an array's unit where all its
-    /// elements share it (`R`: 1/rad2, `delta_max`: rad, as in the FMI 3.0
-    /// modelDescription.xml), "per element" where they differ (`Q`, whose
-    /// entries weigh states of different units and which declares no unit).
-    #[test]
-    fn fmi3_rows_name_the_shared_unit_or_say_per_element() {
-        let d = helicopter();
-        let html = fmi3_variable_table(&d.variables, &d.fmi3.variables);
-        let row = |name: &str| {
-            let head = format!("<tr><td><code>{name}</code></td>");
-            html.lines().find(|l| l.starts_with(&head)).unwrap_or_else(|| panic!("no row {name}")).to_string()
-        };
-        assert!(row("Q").contains("<td>per element</td>"), "{}", row("Q"));
-        assert!(row("R").contains("<td>1/rad2</td>"), "{}", row("R"));
-        assert!(row("delta_max").contains("<td>rad</td>"), "{}", row("delta_max"));
-    }
-}
+"#
+);
