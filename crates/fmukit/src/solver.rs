@@ -32,6 +32,11 @@ use crate::Edition;
 /// Internal steps and communication points closer than this are the same instant.
 const EPSILON: f64 = 1.0e-5;
 
+/// The most internal steps one communication step may take: every accepted
+/// call must return promptly (a step of 1e300 s would otherwise run for
+/// ever); a longer step is refused with a message, changing nothing.
+pub const MAX_INTERNAL_STEPS: f64 = 1.0e6;
+
 /// Whether `a` and `b` are the same instant, absolutely or relatively within [`EPSILON`].
 pub fn is_close(a: f64, b: f64) -> bool {
     (a - b).abs() <= EPSILON || (a - b).abs() <= EPSILON * a.abs().max(b.abs())
@@ -106,6 +111,13 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
                 state.next_communication_point
             ));
         }
+        let internal_steps = h / state.step;
+        if !(internal_steps <= MAX_INTERNAL_STEPS) {
+            return Err(format!(
+                "communicationStepSize = {h} needs {internal_steps:e} internal steps of {} s; at most {MAX_INTERNAL_STEPS:e} per fmi*DoStep",
+                state.step
+            ));
+        }
         let fmi3 = options.edition == Edition::Fmi3;
         let next_communication_point = current + h;
         let mut event_pending = false;
@@ -168,7 +180,9 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
 
     fn decode_state(r: &mut Reader<'_>) -> ModelResult<SolverState> {
         let step = r.finite("the solver's step")?;
-        if step <= 0.0 {
+        // 0 is the solver before initialization (an FMU state taken in
+        // Instantiated or Initialization Mode, or of a Model Exchange instance).
+        if step < 0.0 {
             return Err(format!("serialized state has a solver step of {step}"));
         }
         let start_time = r.finite("the solver's start time")?;
