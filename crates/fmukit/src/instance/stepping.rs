@@ -56,7 +56,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.check_step(current, h)?;
         let options =
             StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
-        let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
+        // From where the last step ended (not the time of the last internal step,
+        // which a step that is no multiple of the internal step leaves behind it).
+        let now = C::Cs::current_time(&self.solver, self.time);
+        let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
         if stepped.terminate_simulation {
             return Err(CallError {
@@ -77,7 +80,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             event_mode_used: self.options.event_mode_used,
             edition: self.options.edition,
         };
-        let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
+        // From where the last step ended (not the time of the last internal step,
+        // which a step that is no multiple of the internal step leaves behind it).
+        let now = C::Cs::current_time(&self.solver, self.time);
+        let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
         Ok(StepOutcome {
             early_return: stepped.early_return,
