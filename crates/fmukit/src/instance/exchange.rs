@@ -111,7 +111,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     /// Into event mode: from continuous-time mode (Model Exchange) or, for FMI
     /// 3.0 Co-Simulation with event mode, from step mode.
     pub fn enter_event_mode(&mut self) -> CallResult {
-        self.require_event_mode("EnterEventMode", allowed::ENTER_EVENT_MODE, allowed::ENTER_EVENT_MODE_CS)?;
+        let exchange = match self.options.edition {
+            Edition::Fmi2 => allowed::ENTER_EVENT_MODE,
+            Edition::Fmi3 => allowed::ENTER_EVENT_MODE_FMI3,
+        };
+        self.require_event_mode("EnterEventMode", exchange, allowed::ENTER_EVENT_MODE_CS)?;
         self.phase = Phase::EventMode;
         self.logger.log(Status::Ok, || format!("entered event mode at t = {}", self.time()));
         Ok(())
@@ -152,7 +156,12 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
 
     #[inline]
     pub fn set_time(&mut self, time: f64) -> CallResult {
-        self.require_exchange("SetTime", allowed::SET_TIME)?;
+        let pure_discrete_time = self.description.variables.n_continuous_states() == 0;
+        let phases = match self.options.edition {
+            Edition::Fmi2 if pure_discrete_time => allowed::SET_TIME,
+            _ => allowed::SET_TIME_CONTINUOUS,
+        };
+        self.require_exchange("SetTime", phases)?;
         if !time.is_finite() {
             return Err(CallError::error(format!("time = {time} is not finite")));
         }

@@ -107,7 +107,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     /// `fmi3GetIntervalDecimal`: the interval of each clock (constant: the
     /// declared one; otherwise the model's), and its qualifier.
     pub fn intervals(&mut self, vrs: &[u32]) -> CallResult<Vec<(f64, IntervalQualifier)>> {
-        self.require("GetIntervalDecimal", allowed::GET)?;
+        let se = self.options.interface == Interface::ScheduledExecution;
+        self.require("GetIntervalDecimal", if se { allowed::GET_INTERVAL_SE } else { allowed::GET_INTERVAL })?;
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let clock = self.clock(vr)?;
@@ -133,7 +134,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
 
     /// `fmi3GetClock`: whether each output clock ticked.
     pub fn output_clocks(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
-        self.require("GetClock", allowed::GET)?;
+        let se = self.options.interface == Interface::ScheduledExecution;
+        self.require("GetClock", if se { allowed::GET_CLOCK_SE } else { allowed::GET_CLOCK })?;
         let mut out = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let clock = self.clock(vr)?;

@@ -161,10 +161,10 @@ pub unsafe extern "C" fn fmi3GetNominalsOfContinuousStates(
 }
 
 /// `fmi3GetNumberOfContinuousStates` / `fmi3GetNumberOfEventIndicators`:
-/// Model Exchange queries of structural sizes, legal in every state.
+/// Model Exchange queries of structural sizes, legal in Instantiated and Event Mode.
 fn count(i: &dyn AnyInstance, function: &str, n: usize, slot: &mut usize) -> CallResult {
     i.require_interface(function, Interface::ModelExchange)?;
-    i.require(function, allowed::ANY)?;
+    i.require(function, allowed::GET_NUMBER_OF)?;
     *slot = n;
     Ok(())
 }
