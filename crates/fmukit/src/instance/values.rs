@@ -3,7 +3,7 @@
 //! (type, phase, causality, finiteness, range, enumeration item) before the
 //! model sees them; a set changes nothing unless every value is accepted.
 
-use super::{allowed, CallError, CallResult, Instance, Phase};
+use super::{allowed, CallError, CallResult, Instance, Interface, Phase};
 use crate::arrays::Shape;
 use crate::checks::integer_range;
 use crate::description::Description;
@@ -476,6 +476,16 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                 if variable.variability == Variability::Tunable { " and in event mode or between steps" } else { "" },
                 self.options.phase_name(phase)
             )),
+            // A continuous state: in Continuous-Time Mode (FMI 2.0.5 §3.2.3 condition 5,
+            // FMI 3.0.2 §3.2.1), and in FMI 3.0 Event Mode unless it has reinit (§2.3.5).
+            Causality::Output | Causality::Local
+                if matches!(family, Family::Real | Family::Float32)
+                    && ((phase == Phase::ContinuousTimeMode && self.options.interface == Interface::ModelExchange)
+                        || (phase == Phase::EventMode && self.options.edition == Edition::Fmi3 && !variable.reinit))
+                    && self.description.variables.derivatives().any(|d| d.derivative_of == Some(variable.value_reference)) =>
+            {
+                Ok(())
+            }
             Causality::Output | Causality::Local
                 if matches!(variable.initial, Some(Initial::Exact | Initial::Approx))
                     && variable.variability != Variability::Constant
