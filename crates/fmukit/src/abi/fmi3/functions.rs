@@ -75,7 +75,13 @@ pub(super) unsafe fn instantiate(
         // SAFETY: a NULL name is refused below; otherwise NUL-terminated.
         let name = unsafe { text(instance_name, "instanceName") };
         let sink = log_message.map(|callback| Box::new(Fmi3Sink { callback, environment }) as Box<dyn LogSink>);
-        let logger = Logger::new(sink, name.as_deref().unwrap_or(function), boolean(logging_on));
+        let mut logger = Logger::new(sink, name.as_deref().unwrap_or(function), boolean(logging_on));
+        if !boolean(logging_on) {
+            // FMI 3.0.2 §2.3.1: "If loggingOn = fmi3False, then any logging is disabled and
+            // the logMessage callback function must not be called by the FMU" (errors too,
+            // until fmi3SetDebugLogging turns categories on).
+            let _ = logger.set_categories(false, &[]);
+        }
         let refuse = |message: String| {
             logger.log(Status::Error, || format!("{function}: {message}"));
             ptr::null_mut()
