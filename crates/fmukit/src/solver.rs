@@ -120,6 +120,13 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         }
         let fmi3 = options.edition == Edition::Fmi3;
         let next_communication_point = current + h;
+        // Far from t = 0 a step can be below the resolution of the time: it would never end.
+        if next_communication_point <= current || state.time() + state.step <= state.time() {
+            return Err(format!(
+                "at t = {current:e} a step of {h:e} s (internal steps of {} s) is below the resolution of the time",
+                state.step
+            ));
+        }
         let mut event_pending = false;
         let mut terminate = false;
         let mut reached;
