@@ -216,6 +216,8 @@ fn one_call(
                     let mut h = null_mut();
                     let status = (a.fmi2GetFMUstate)(i.c, &mut h);
                     if accepted(status) && !h.is_null() {
+                        // The allocator may hand out a freed handle's address again.
+                        m.freed.retain(|f| *f != h);
                         m.states.push((h, m.phase, m.ctx.time, m.stop));
                     }
                     return ("fmi2GetFMUstate".into(), allowed, status);
@@ -264,6 +266,7 @@ fn one_call(
                     let mut h2 = null_mut();
                     let status = (a.fmi2DeSerializeFMUstate)(i.c, bytes.as_ptr(), bytes.len(), &mut h2);
                     if accepted(status) && !h2.is_null() {
+                        m.freed.retain(|f| *f != h2);
                         if damaged {
                             (a.fmi2FreeFMUstate)(i.c, &mut h2);
                         } else {
@@ -295,7 +298,7 @@ fn one_call(
                 if accepted(status) {
                     m.ctx.time = t + h;
                 }
-                return (format!("fmi2DoStep({t}, {h})"), soften(verdict, m.tainted), status);
+                return (format!("fmi2DoStep({t:?}, {h:?})"), soften(verdict, m.tainted), status);
             }
             if rng.chance(0.5) {
                 let t = *rng.pick(&[m.ctx.time + 1e-3, m.ctx.time + 0.1, f64::NAN, m.ctx.time]).unwrap();
@@ -307,7 +310,7 @@ fn one_call(
                 if accepted(status) {
                     m.ctx.time = t;
                 }
-                return (format!("fmi2SetTime({t})"), verdict, status);
+                return (format!("fmi2SetTime({t:?})"), verdict, status);
             }
             let nx = e.nx;
             let n = if rng.chance(0.8) { nx } else { nx + 1 };
@@ -339,7 +342,7 @@ fn one_call(
                 m.tainted = true;
             }
         }
-        return (format!("fmi2SetupExperiment(startTime = {start}, stopTime = {stop_defined}/{stop})"), verdict, status);
+        return (format!("fmi2SetupExperiment(startTime = {start:?}, stopTimeDefined = {stop_defined}, stopTime = {stop:?})"), verdict, status);
     }
     let movers = [F::EnterInitializationMode, F::ExitInitializationMode, F::EnterEventMode, F::NewDiscreteStates, F::EnterContinuousTimeMode, F::CompletedIntegratorStep, F::Terminate];
     let f = if rng.chance(0.6) { *rng.pick(&movers).unwrap() } else { *rng.pick(table2::FUNCTIONS).unwrap() };

@@ -261,6 +261,8 @@ fn one_call(
                     let mut h = null_mut();
                     let status = (a.fmi3GetFMUState)(i.c, &mut h);
                     if accepted(status) && !h.is_null() {
+                        // The allocator may hand out a freed handle's address again.
+                        m.freed.retain(|f| *f != h);
                         m.states.push((h, m.phase, m.ctx.time, m.stop));
                     }
                     return ("fmi3GetFMUState".into(), soften(f_allowed, false), status);
@@ -336,6 +338,7 @@ fn one_call(
                     let status = (a.fmi3DeserializeFMUState)(i.c, if bytes.is_empty() { null() } else { bytes.as_ptr() }, bytes.len(), &mut h2);
                     if accepted(status) && !h2.is_null() {
                         // A damaged blob that is accepted may carry anything: treat its state as unknown.
+                        m.freed.retain(|f| *f != h2);
                         if what == "intact" {
                             m.states.push((h2, phase, time, stop));
                         } else {
@@ -372,11 +375,12 @@ fn one_call(
                     } else if t != t0 || h > 1e3 || !(t + h).is_finite() || t + h == t || h < 1e-12 {
                         verdict = combine(verdict, Expect::Either);
                     }
-                    let (status, _event, _terminate, _early, last) = i.do_step(t, h);
+                    let (status, _event, _terminate, early, last) = i.do_step(t, h);
                     if accepted(status) {
-                        m.ctx.time = if last.is_finite() { last } else { t + h };
+                        // The importer's grid, or where an early return stopped (§4.2.1).
+                        m.ctx.time = if early && last.is_finite() { last } else { t + h };
                     }
-                    return (format!("fmi3DoStep({t}, {h})"), soften(verdict, m.tainted), status);
+                    return (format!("fmi3DoStep({t:?}, {h:?})"), soften(verdict, m.tainted), status);
                 }
                 0 | 1 if kind == Kind::Fmi3ModelExchange => {
                     let t = *rng.pick(&[m.ctx.time + 1e-3, m.ctx.time + 0.1, m.ctx.time - 1.0, f64::NAN, m.ctx.time, 1e300]).unwrap();
@@ -392,7 +396,7 @@ fn one_call(
                     if accepted(status) {
                         m.ctx.time = t;
                     }
-                    return (format!("fmi3SetTime({t})"), verdict, status);
+                    return (format!("fmi3SetTime({t:?})"), verdict, status);
                 }
                 2 if kind == Kind::Fmi3ModelExchange => {
                     let nx = e.nx;
@@ -462,7 +466,7 @@ fn one_call(
                 m.tainted = true;
             }
         }
-        let call = format!("fmi3EnterInitializationMode(startTime = {start}{})", if stop_defined { format!(", stopTime = {stop}") } else { String::new() });
+        let call = format!("fmi3EnterInitializationMode(startTime = {start:?}{})", if stop_defined { format!(", stopTime = {stop:?}") } else { String::new() });
         return (call, verdict, status);
     }
     // Weighted towards the calls that move the state machine.
