@@ -165,6 +165,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         if !time.is_finite() {
             return Err(CallError::error(format!("time = {time} is not finite")));
         }
+        // FMI 3.0.2 §3.2.1: "time must be larger or equal to startTime" (and to the last event's time).
+        if self.options.edition == Edition::Fmi3 && time < self.start_time {
+            return Err(CallError::error(format!("time = {time} is before startTime = {}", self.start_time)));
+        }
         C::Me::set_time(&mut self.model, time)?;
         self.time = time;
         Ok(())
