@@ -6,11 +6,12 @@
 //! note and passes.
 //!
 //! ```no_run
-//! # mod dahlquist { pub static FMUKIT: fmukit::Export = todo!(); }
-//! // tests/leaks.rs of a model crate
-//! #[test]
+//! // tests/leaks.rs of a model crate `dahlquist`:
+//! # mod dahlquist { pub fn fmukit() -> &'static fmukit::Export { unimplemented!() } }
+//! // #[test]
 //! fn leaks() {
-//!     fmukit_conformance::leak_check(&dahlquist::FMUKIT, "leaks", &fmukit_conformance::Options::default());
+//!     let options = fmukit_conformance::Options::default();
+//!     fmukit_conformance::leak_check(dahlquist::fmukit(), "leaks", &options);
 //! }
 //! ```
 

@@ -4,11 +4,12 @@
 //! harness on itself from its own tests, with one call:
 //!
 //! ```no_run
-//! # mod dahlquist { pub static FMUKIT: fmukit::Export = todo!(); }
-//! // tests/conformance.rs of the model crate
-//! #[test]
+//! // tests/conformance.rs of a model crate `dahlquist` (whose lib.rs ends
+//! // with `fmukit::export_fmus!(…)`, which defines `dahlquist::FMUKIT`):
+//! # mod dahlquist { pub fn fmukit() -> &'static fmukit::Export { unimplemented!() } }
+//! // #[test]
 //! fn conformance() {
-//!     fmukit_conformance::check(&dahlquist::FMUKIT, &fmukit_conformance::Options::default());
+//!     fmukit_conformance::check(dahlquist::fmukit(), &fmukit_conformance::Options::default());
 //! }
 //! ```
 //!
