@@ -57,8 +57,21 @@ impl Ty {
         }
     }
 
-    pub const FMI3: [Ty; 13] =
-        [Ty::F64, Ty::F32, Ty::I8, Ty::U8, Ty::I16, Ty::U16, Ty::I32, Ty::U32, Ty::I64, Ty::U64, Ty::Bool, Ty::Str, Ty::Bin];
+    pub const FMI3: [Ty; 13] = [
+        Ty::F64,
+        Ty::F32,
+        Ty::I8,
+        Ty::U8,
+        Ty::I16,
+        Ty::U16,
+        Ty::I32,
+        Ty::U32,
+        Ty::I64,
+        Ty::U64,
+        Ty::Bool,
+        Ty::Str,
+        Ty::Bin,
+    ];
     pub const FMI2: [Ty; 4] = [Ty::F64, Ty::I32, Ty::Bool, Ty::Str];
 
     /// The representable range of an integer type.
@@ -303,12 +316,15 @@ fn ty_of(value_type: ValueType, fmi3: bool) -> Ty {
 pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
     let table = info.variables();
     let states: Vec<u32> = table.iter().filter_map(|v| v.derivative_of).collect();
-    let nz_of = |keep: &dyn Fn(&fmukit::Variable<()>) -> bool| {
-        table.iter().filter(|v| v.event_indicator && keep(v)).count()
-    };
+    let nz_of =
+        |keep: &dyn Fn(&fmukit::Variable<()>) -> bool| table.iter().filter(|v| v.event_indicator && keep(v)).count();
     let interfaces = info.interfaces();
     let attributes = |xml: &str| {
-        (Attributes::of(xml, "CoSimulation"), Attributes::of(xml, "ModelExchange"), Attributes::of(xml, "ScheduledExecution"))
+        (
+            Attributes::of(xml, "CoSimulation"),
+            Attributes::of(xml, "ModelExchange"),
+            Attributes::of(xml, "ScheduledExecution"),
+        )
     };
     let fmi2 = info.fmi2_xml().filter(|_| interfaces.fmi2).map(|xml| {
         let vars: Vec<Var> = table

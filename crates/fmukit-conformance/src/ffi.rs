@@ -87,7 +87,12 @@ extern "C" fn release(p: *mut c_void) {
 }
 
 /// `fmi3LogMessageCallback`.
-unsafe extern "C" fn fmi3_logger(env: Fmi3InstanceEnvironment, status: Status, _category: *const c_char, message: *const c_char) {
+unsafe extern "C" fn fmi3_logger(
+    env: Fmi3InstanceEnvironment,
+    status: Status,
+    _category: *const c_char,
+    message: *const c_char,
+) {
     if env.is_null() {
         return;
     }
@@ -142,7 +147,8 @@ impl Instance2 {
         let name = CString::new(name).unwrap_or_default();
         let guid = CString::new(info.identity.as_str()).unwrap_or_default();
         // SAFETY: valid strings and callbacks that outlive the instance.
-        let c = unsafe { (api.fmi2Instantiate)(name.as_ptr(), c_int::from(!me), guid.as_ptr(), null(), &*callbacks, 0, 1) };
+        let c =
+            unsafe { (api.fmi2Instantiate)(name.as_ptr(), c_int::from(!me), guid.as_ptr(), null(), &*callbacks, 0, 1) };
         if c.is_null() {
             return Err(format!("fmi2Instantiate returned NULL: {}", log.last()));
         }
@@ -165,11 +171,17 @@ impl Instance2 {
                 }
                 Ty::I32 => {
                     let mut v = vec![0; n];
-                    ((a.fmi2GetInteger)(self.c, ptr(vrs), n, ptr_mut(&mut v)), v.into_iter().map(|x| Val::Int(x.into())).collect())
+                    (
+                        (a.fmi2GetInteger)(self.c, ptr(vrs), n, ptr_mut(&mut v)),
+                        v.into_iter().map(|x| Val::Int(x.into())).collect(),
+                    )
                 }
                 Ty::Bool => {
                     let mut v = vec![0; n];
-                    ((a.fmi2GetBoolean)(self.c, ptr(vrs), n, ptr_mut(&mut v)), v.into_iter().map(|x| Val::Bool(x != 0)).collect())
+                    (
+                        (a.fmi2GetBoolean)(self.c, ptr(vrs), n, ptr_mut(&mut v)),
+                        v.into_iter().map(|x| Val::Bool(x != 0)).collect(),
+                    )
                 }
                 _ => {
                     let mut v = vec![null(); n];
@@ -200,7 +212,8 @@ impl Instance2 {
                     (a.fmi2SetBoolean)(self.c, ptr(vrs), n, ptr(&v))
                 }
                 _ => {
-                    let owned: Vec<CString> = vals.iter().map(|x| CString::new(string(x)).unwrap_or_default()).collect();
+                    let owned: Vec<CString> =
+                        vals.iter().map(|x| CString::new(string(x)).unwrap_or_default()).collect();
                     let v: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
                     (a.fmi2SetString)(self.c, ptr(vrs), n, ptr(&v))
                 }
@@ -283,9 +296,15 @@ impl Instance3 {
         // SAFETY: valid strings; the environment outlives the instance.
         let c = unsafe {
             match make {
-                Make3::ModelExchange => {
-                    (api.fmi3InstantiateModelExchange)(name.as_ptr(), token.as_ptr(), null(), 0, on, env, Some(fmi3_logger))
-                }
+                Make3::ModelExchange => (api.fmi3InstantiateModelExchange)(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    null(),
+                    0,
+                    on,
+                    env,
+                    Some(fmi3_logger),
+                ),
                 Make3::CoSimulation { event_mode, early_return } => (api.fmi3InstantiateCoSimulation)(
                     name.as_ptr(),
                     token.as_ptr(),
@@ -424,7 +443,8 @@ impl Instance3 {
                 unsafe { (a.fmi3SetString)(c, ptr(vrs), nv, ptr(&v), v.len()) }
             }
             Ty::Bin => {
-                let owned: Vec<Vec<u8>> = vals.iter().map(|x| if let Val::Bin(b) = x { b.clone() } else { vec![] }).collect();
+                let owned: Vec<Vec<u8>> =
+                    vals.iter().map(|x| if let Val::Bin(b) = x { b.clone() } else { vec![] }).collect();
                 let sizes: Vec<usize> = owned.iter().map(Vec::len).collect();
                 let v: Vec<*const u8> = owned.iter().map(|b| b.as_ptr()).collect();
                 // SAFETY: arrays of `nv` and `v.len()` elements.

@@ -55,13 +55,26 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         // SAFETY: the other instance's pointer and a local slot.
         unsafe { (o.api.fmi2GetFMUstate)(o.c, &mut foreign) };
     }
-    let fresh = || Model { phase: State::Instantiated, ctx: crate::table3::ctx(fmu), stop: None, tainted: false, states: vec![], freed: vec![] };
+    let fresh = || Model {
+        phase: State::Instantiated,
+        ctx: crate::table3::ctx(fmu),
+        stop: None,
+        tainted: false,
+        states: vec![],
+        freed: vec![],
+    };
     let mut m = fresh();
     let mut sequence: Vec<String> = vec!["fmi2Instantiate".into()];
     let unknown = e.unknown_vr();
     for n in 0..options.fuzz_calls {
         if rng.chance(0.004) {
-            drop(std::mem::replace(&mut i, match new_instance() { Ok(x) => x, Err(_) => break }));
+            drop(std::mem::replace(
+                &mut i,
+                match new_instance() {
+                    Ok(x) => x,
+                    Err(_) => break,
+                },
+            ));
             m = fresh();
             sequence = vec!["fmi2Instantiate".into()];
         }
@@ -70,7 +83,9 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         i.log.clear();
         let (what, expect, status) = {
             let recent = sequence.iter().rev().take(12).rev().cloned().collect::<Vec<_>>().join(", ");
-            let _watch = crate::watchdog::watch(options.call_time_limit, || format!("{head} seed {seed}, call {n}: … {recent}, (the next call)"));
+            let _watch = crate::watchdog::watch(options.call_time_limit, || {
+                format!("{head} seed {seed}, call {n}: … {recent}, (the next call)")
+            });
             one_call(&i, fmu, kind, &mut m, &mut rng, unknown, foreign, options)
         };
         sequence.push(format!("{what} → {status:?}"));
@@ -101,7 +116,10 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         if !accepted(status) {
             if let Some(before) = before {
                 if i.blob().as_ref() != Some(&before) {
-                    report.fail(format!("{head} fuzzer (seed {seed}, call {n}): … {}: refused, but the serialized FMU state changed", recent()));
+                    report.fail(format!(
+                        "{head} fuzzer (seed {seed}, call {n}): … {}: refused, but the serialized FMU state changed",
+                        recent()
+                    ));
                     break;
                 }
             }
@@ -128,7 +146,13 @@ fn one_call(
     let e = fmu.fmi2.as_ref().expect("FMI 2.0");
     let s = m.phase;
     let cell = |f: F| match options.deviation(&fmu.name, kind, &f.name(), s) {
-        Some(d) => if d.accepts { Expect::Ok } else { Expect::Error },
+        Some(d) => {
+            if d.accepts {
+                Expect::Ok
+            } else {
+                Expect::Error
+            }
+        }
         None => standard(f, kind, s, e).0,
     };
     let soften = |x: Expect, tainted: bool| if tainted && x == Expect::Ok { Expect::Either } else { x };
@@ -163,7 +187,8 @@ fn one_call(
             for v in &chosen {
                 verdict = combine(verdict, may_set(kind, s, v));
             }
-            let mut values: Vec<Val> = chosen.iter().flat_map(|v| if rng.chance(0.5) { legal_values(v) } else { other_values(v) }).collect();
+            let mut values: Vec<Val> =
+                chosen.iter().flat_map(|v| if rng.chance(0.5) { legal_values(v) } else { other_values(v) }).collect();
             let odd = rng.chance(0.15) && ty == Ty::F64;
             if odd {
                 values[0] = Val::F64(*rng.pick(&[f64::NAN, f64::INFINITY, -1e300, f64::MAX]).unwrap());
@@ -202,7 +227,10 @@ fn one_call(
             i.get(ty, &vrs).0
         };
         // Initialization Mode: only outputs and initial unknowns (condition 2); others are not judged.
-        if s == State::InitializationMode && verdict == Expect::Ok && chosen.iter().any(|v| v.causality != fmukit::Causality::Output) {
+        if s == State::InitializationMode
+            && verdict == Expect::Ok
+            && chosen.iter().any(|v| v.causality != fmukit::Causality::Output)
+        {
             verdict = Expect::Either;
         }
         return (format!("{}({names:?}{note})", f.name()), soften(verdict, m.tainted), status);
@@ -243,18 +271,25 @@ fn one_call(
                 }
                 3 => {
                     let (h, what, verdict) = match rng.below(3) {
-                        0 if !m.freed.is_empty() => (m.freed[rng.below(m.freed.len())], "a freed FMU state", Expect::Error),
+                        0 if !m.freed.is_empty() => {
+                            (m.freed[rng.below(m.freed.len())], "a freed FMU state", Expect::Error)
+                        }
                         1 if !foreign.is_null() => (foreign, "another instance's FMU state", Expect::Either),
                         _ => (null_mut(), "NULL", Expect::Error),
                     };
-                    return (format!("fmi2SetFMUstate({what})"), combine(allowed, verdict), (a.fmi2SetFMUstate)(i.c, h));
+                    return (
+                        format!("fmi2SetFMUstate({what})"),
+                        combine(allowed, verdict),
+                        (a.fmi2SetFMUstate)(i.c, h),
+                    );
                 }
                 _ if !m.states.is_empty() => {
                     let (h, phase, time, stop) = m.states[rng.below(m.states.len())];
                     let mut size = 0;
                     let s1 = (a.fmi2SerializedFMUstateSize)(i.c, h, &mut size);
                     let mut bytes = vec![0 as c_char; size];
-                    let s2 = if accepted(s1) { (a.fmi2SerializeFMUstate)(i.c, h, bytes.as_mut_ptr(), size) } else { s1 };
+                    let s2 =
+                        if accepted(s1) { (a.fmi2SerializeFMUstate)(i.c, h, bytes.as_mut_ptr(), size) } else { s1 };
                     if !accepted(s2) {
                         return ("fmi2SerializeFMUstate".into(), allowed, s2);
                     }
@@ -274,7 +309,11 @@ fn one_call(
                         }
                     }
                     let verdict = if damaged { combine(allowed, Expect::Either) } else { allowed };
-                    return (format!("fmi2DeSerializeFMUstate({})", if damaged { "one bit flipped" } else { "intact" }), verdict, status);
+                    return (
+                        format!("fmi2DeSerializeFMUstate({})", if damaged { "one bit flipped" } else { "intact" }),
+                        verdict,
+                        status,
+                    );
                 }
                 _ => {}
             }
@@ -285,13 +324,14 @@ fn one_call(
         unsafe {
             if kind == Kind::Fmi2CoSimulation {
                 let t = if rng.chance(0.9) { m.ctx.time } else { m.ctx.time + m.ctx.step };
-                let h = *rng.pick(&[m.ctx.step, m.ctx.step, m.ctx.step * 2.5, 0.0, -1.0, f64::NAN, 1e300, f64::MAX, 1e-300]).unwrap();
+                let h = *rng
+                    .pick(&[m.ctx.step, m.ctx.step, m.ctx.step * 2.5, 0.0, -1.0, f64::NAN, 1e300, f64::MAX, 1e-300])
+                    .unwrap();
                 let mut verdict = cell(F::DoStep);
-                if h < 0.0 || h.is_nan() {
+                let past_stop = m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9);
+                if h < 0.0 || h.is_nan() || past_stop {
                     verdict = combine(verdict, Expect::Error);
-                } else if m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9) {
-                    verdict = combine(verdict, Expect::Error);
-                } else if t != m.ctx.time || h == 0.0 || h > 1e3 || h < 1e-12 || !(t + h).is_finite() || t + h == t {
+                } else if t != m.ctx.time || !(1e-12..=1e3).contains(&h) || !(t + h).is_finite() || t + h == t {
                     verdict = combine(verdict, Expect::Either);
                 }
                 let status = (a.fmi2DoStep)(i.c, t, h, 0);
@@ -342,9 +382,23 @@ fn one_call(
                 m.tainted = true;
             }
         }
-        return (format!("fmi2SetupExperiment(startTime = {start:?}, stopTimeDefined = {stop_defined}, stopTime = {stop:?})"), verdict, status);
+        return (
+            format!(
+                "fmi2SetupExperiment(startTime = {start:?}, stopTimeDefined = {stop_defined}, stopTime = {stop:?})"
+            ),
+            verdict,
+            status,
+        );
     }
-    let movers = [F::EnterInitializationMode, F::ExitInitializationMode, F::EnterEventMode, F::NewDiscreteStates, F::EnterContinuousTimeMode, F::CompletedIntegratorStep, F::Terminate];
+    let movers = [
+        F::EnterInitializationMode,
+        F::ExitInitializationMode,
+        F::EnterEventMode,
+        F::NewDiscreteStates,
+        F::EnterContinuousTimeMode,
+        F::CompletedIntegratorStep,
+        F::Terminate,
+    ];
     let f = if rng.chance(0.6) { *rng.pick(&movers).unwrap() } else { *rng.pick(table2::FUNCTIONS).unwrap() };
     if f == F::Reset && rng.chance(0.7) {
         return ("nothing".into(), Expect::Either, Status::Ok);
@@ -360,7 +414,14 @@ fn one_call(
         m.phase = after(f, kind, s);
         match f {
             F::Reset => {
-                *m = Model { phase: State::Instantiated, ctx: crate::table3::ctx(fmu), stop: None, tainted: false, states: std::mem::take(&mut m.states), freed: std::mem::take(&mut m.freed) };
+                *m = Model {
+                    phase: State::Instantiated,
+                    ctx: crate::table3::ctx(fmu),
+                    stop: None,
+                    tainted: false,
+                    states: std::mem::take(&mut m.states),
+                    freed: std::mem::take(&mut m.freed),
+                };
             }
             F::DoStep => m.ctx.time += m.ctx.step,
             F::EnterInitializationMode => {

@@ -69,23 +69,43 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         // SAFETY: the other instance's pointer and a local slot.
         unsafe { (o.api.fmi3GetFMUState)(o.c, &mut foreign) };
     }
-    let fresh = |ctx: Ctx| Model { phase: State::Instantiated, ctx, stop: None, last_event: ctx.start, tainted: false, states: vec![], freed: vec![] };
+    let fresh = |ctx: Ctx| Model {
+        phase: State::Instantiated,
+        ctx,
+        stop: None,
+        last_event: ctx.start,
+        tainted: false,
+        states: vec![],
+        freed: vec![],
+    };
     let mut m = fresh(table3::ctx(fmu));
     let mut sequence: Vec<String> = vec!["fmi3Instantiate".into()];
     let unknown = e.unknown_vr();
     for n in 0..options.fuzz_calls {
         if rng.chance(0.004) {
             // Now and then a new instance, so that the start of the life cycle is fuzzed often.
-            drop(std::mem::replace(&mut i, match new_instance() { Ok(x) => x, Err(_) => break }));
+            drop(std::mem::replace(
+                &mut i,
+                match new_instance() {
+                    Ok(x) => x,
+                    Err(_) => break,
+                },
+            ));
             m = fresh(table3::ctx(fmu));
             sequence = vec!["fmi3Instantiate".into()];
         }
         report.calls += 1;
-        let before = if e.fmu_states() && !matches!(m.phase, State::ConfigurationMode | State::ReconfigurationMode) { i.blob() } else { None };
+        let before = if e.fmu_states() && !matches!(m.phase, State::ConfigurationMode | State::ReconfigurationMode) {
+            i.blob()
+        } else {
+            None
+        };
         i.log.clear();
         let (what, expect, status) = {
             let recent = sequence.iter().rev().take(12).rev().cloned().collect::<Vec<_>>().join(", ");
-            let _watch = crate::watchdog::watch(options.call_time_limit, || format!("{head} seed {seed}, call {n}: … {recent}, (the next call)"));
+            let _watch = crate::watchdog::watch(options.call_time_limit, || {
+                format!("{head} seed {seed}, call {n}: … {recent}, (the next call)")
+            });
             one_call(&i, fmu, kind, &mut m, &mut rng, unknown, foreign, options)
         };
         sequence.push(format!("{what} → {status:?}"));
@@ -99,7 +119,11 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             report.fail(format!(
                 "{head} fuzzer (seed {seed}, call {n}): … {recent} (\"{}\"); the model of FMI 3.0.2 says {} in {:?}",
                 i.last_message(),
-                if expect == Expect::Ok { "this call is legal (must not fail)" } else { "this call is not allowed (must return Error)" },
+                if expect == Expect::Ok {
+                    "this call is legal (must not fail)"
+                } else {
+                    "this call is not allowed (must return Error)"
+                },
                 m.phase
             ));
             // Resynchronize on a fresh instance: the FMU's state is no longer the model's.
@@ -145,7 +169,13 @@ fn one_call(
     let e = fmu.fmi3.as_ref().expect("FMI 3.0");
     let s = m.phase;
     let cell = |f: F| match options.deviation(&fmu.name, kind, &f.name(), s) {
-        Some(d) => if d.accepts { Expect::Ok } else { Expect::Error },
+        Some(d) => {
+            if d.accepts {
+                Expect::Ok
+            } else {
+                Expect::Error
+            }
+        }
         None => standard(f, kind, s, e).0,
     };
     let soften = |x: Expect, tainted: bool| if tainted && x == Expect::Ok { Expect::Either } else { x };
@@ -205,14 +235,17 @@ fn one_call(
             for v in &chosen {
                 verdict = combine(verdict, may_set(kind, s, v));
             }
-            let mut values: Vec<Val> = chosen.iter().flat_map(|v| {
-                if rng.chance(0.5) { legal_values(v) } else { table3::other_values(v) }
-            }).collect();
+            let mut values: Vec<Val> = chosen
+                .iter()
+                .flat_map(|v| if rng.chance(0.5) { legal_values(v) } else { table3::other_values(v) })
+                .collect();
             let mut odd = false;
             if rng.chance(0.15) {
                 if let Some(x) = values.first_mut() {
                     let replaced = match &*x {
-                        Val::F64(_) => Val::F64(*rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, f64::MAX]).unwrap()),
+                        Val::F64(_) => Val::F64(
+                            *rng.pick(&[f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e300, f64::MAX]).unwrap(),
+                        ),
                         Val::F32(_) => Val::F32(f32::NAN),
                         Val::Int(_) => {
                             let (lo, hi) = ty.int_range().unwrap_or((0, 0));
@@ -295,14 +328,20 @@ fn one_call(
                 3 => {
                     // A freed state, a foreign one, or NULL.
                     let (h, what, verdict) = match rng.below(3) {
-                        0 if !m.freed.is_empty() => (m.freed[rng.below(m.freed.len())], "a freed FMU state", Expect::Error),
+                        0 if !m.freed.is_empty() => {
+                            (m.freed[rng.below(m.freed.len())], "a freed FMU state", Expect::Error)
+                        }
                         1 if !foreign.is_null() => (foreign, "another instance's FMU state", Expect::Either),
                         _ => (null_mut(), "NULL", Expect::Error),
                     };
                     let verdict = combine(f_allowed, verdict);
                     return match rng.below(3) {
                         0 => (format!("fmi3SetFMUState({what})"), verdict, (a.fmi3SetFMUState)(i.c, h)),
-                        1 => (format!("fmi3SerializedFMUStateSize({what})"), verdict, (a.fmi3SerializedFMUStateSize)(i.c, h, &mut 0)),
+                        1 => (
+                            format!("fmi3SerializedFMUStateSize({what})"),
+                            verdict,
+                            (a.fmi3SerializedFMUStateSize)(i.c, h, &mut 0),
+                        ),
                         _ => {
                             let mut slot = h;
                             let verdict = if h.is_null() { f_allowed } else { verdict };
@@ -317,7 +356,8 @@ fn one_call(
                     let mut size = 0;
                     let s1 = (a.fmi3SerializedFMUStateSize)(i.c, h, &mut size);
                     let mut bytes = vec![0u8; size];
-                    let s2 = if accepted(s1) { (a.fmi3SerializeFMUState)(i.c, h, bytes.as_mut_ptr(), size) } else { s1 };
+                    let s2 =
+                        if accepted(s1) { (a.fmi3SerializeFMUState)(i.c, h, bytes.as_mut_ptr(), size) } else { s1 };
                     if !accepted(s2) {
                         return ("fmi3SerializedFMUStateSize, fmi3SerializeFMUState".into(), f_allowed, s2);
                     }
@@ -335,7 +375,12 @@ fn one_call(
                         what = "truncated";
                     }
                     let mut h2 = null_mut();
-                    let status = (a.fmi3DeserializeFMUState)(i.c, if bytes.is_empty() { null() } else { bytes.as_ptr() }, bytes.len(), &mut h2);
+                    let status = (a.fmi3DeserializeFMUState)(
+                        i.c,
+                        if bytes.is_empty() { null() } else { bytes.as_ptr() },
+                        bytes.len(),
+                        &mut h2,
+                    );
                     if accepted(status) && !h2.is_null() {
                         // A damaged blob that is accepted may carry anything: treat its state as unknown.
                         m.freed.retain(|f| *f != h2);
@@ -360,7 +405,20 @@ fn one_call(
                 0 | 1 if kind.is_co_simulation() => {
                     let t0 = m.ctx.time;
                     let mut t = t0;
-                    let mut h = *rng.pick(&[m.ctx.step, m.ctx.step, m.ctx.step * 0.5, m.ctx.step * 3.0, 0.0, -m.ctx.step, f64::NAN, 1e300, f64::MAX, 1e-300]).unwrap();
+                    let mut h = *rng
+                        .pick(&[
+                            m.ctx.step,
+                            m.ctx.step,
+                            m.ctx.step * 0.5,
+                            m.ctx.step * 3.0,
+                            0.0,
+                            -m.ctx.step,
+                            f64::NAN,
+                            1e300,
+                            f64::MAX,
+                            1e-300,
+                        ])
+                        .unwrap();
                     if rng.chance(0.1) {
                         t += m.ctx.step;
                     }
@@ -368,9 +426,8 @@ fn one_call(
                         h = f64::INFINITY;
                     }
                     let mut verdict = cell(F::DoStep);
-                    if !(h > 0.0) || h.is_nan() {
-                        verdict = combine(verdict, Expect::Error);
-                    } else if m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9) {
+                    let past_stop = m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9);
+                    if h.is_nan() || h <= 0.0 || past_stop {
                         verdict = combine(verdict, Expect::Error);
                     } else if t != t0 || h > 1e3 || !(t + h).is_finite() || t + h == t || h < 1e-12 {
                         verdict = combine(verdict, Expect::Either);
@@ -383,13 +440,13 @@ fn one_call(
                     return (format!("fmi3DoStep({t:?}, {h:?})"), soften(verdict, m.tainted), status);
                 }
                 0 | 1 if kind == Kind::Fmi3ModelExchange => {
-                    let t = *rng.pick(&[m.ctx.time + 1e-3, m.ctx.time + 0.1, m.ctx.time - 1.0, f64::NAN, m.ctx.time, 1e300]).unwrap();
+                    let t = *rng
+                        .pick(&[m.ctx.time + 1e-3, m.ctx.time + 0.1, m.ctx.time - 1.0, f64::NAN, m.ctx.time, 1e300])
+                        .unwrap();
                     let mut verdict = cell(F::SetTime);
                     if t.is_nan() || t < m.last_event || t < m.ctx.start {
                         verdict = combine(verdict, Expect::Error);
-                    } else if m.last_event == f64::NEG_INFINITY && t < m.ctx.time {
-                        verdict = combine(verdict, Expect::Either);
-                    } else if t > 1e200 {
+                    } else if (m.last_event == f64::NEG_INFINITY && t < m.ctx.time) || t > 1e200 {
                         verdict = combine(verdict, Expect::Either);
                     }
                     let status = (a.fmi3SetTime)(i.c, t);
@@ -416,14 +473,26 @@ fn one_call(
                     if null_values {
                         verdict = combine(verdict, Expect::Error);
                     }
-                    let status = (a.fmi3SetContinuousStates)(i.c, if null_values || n == 0 { null() } else { x.as_ptr() }, n);
+                    let status =
+                        (a.fmi3SetContinuousStates)(i.c, if null_values || n == 0 { null() } else { x.as_ptr() }, n);
                     if accepted(status) && odd {
                         m.tainted = true;
                     }
-                    return (format!("fmi3SetContinuousStates({x:?}, {n}{})", if null_values { ", NULL" } else { "" }), soften(verdict, false), status);
+                    return (
+                        format!("fmi3SetContinuousStates({x:?}, {n}{})", if null_values { ", NULL" } else { "" }),
+                        soften(verdict, false),
+                        status,
+                    );
                 }
                 3 if kind == Kind::Fmi3ModelExchange => {
-                    let f = *rng.pick(&[F::GetContinuousStates, F::GetContinuousStateDerivatives, F::GetNominalsOfContinuousStates, F::GetEventIndicators]).unwrap();
+                    let f = *rng
+                        .pick(&[
+                            F::GetContinuousStates,
+                            F::GetContinuousStateDerivatives,
+                            F::GetNominalsOfContinuousStates,
+                            F::GetEventIndicators,
+                        ])
+                        .unwrap();
                     let right = if f == F::GetEventIndicators { e.nz } else { e.nx };
                     let n = if rng.chance(0.8) { right } else { right + 1 + rng.below(3) };
                     let mut x = vec![0.0; n];
@@ -448,7 +517,8 @@ fn one_call(
     if choice < 78 {
         let start = *rng.pick(&[0.0, m.ctx.start, -1.0, -1e300, 1e300, f64::MAX, f64::NAN, f64::INFINITY]).unwrap();
         let stop_defined = rng.chance(0.3);
-        let stop = if stop_defined { *rng.pick(&[start + 1.0, start + 10.0, start - 1.0, f64::NAN]).unwrap() } else { 0.0 };
+        let stop =
+            if stop_defined { *rng.pick(&[start + 1.0, start + 10.0, start - 1.0, f64::NAN]).unwrap() } else { 0.0 };
         let mut verdict = cell(F::EnterInitializationMode);
         if !start.is_finite() || (stop_defined && !(stop >= start)) {
             verdict = combine(verdict, Expect::Either);
@@ -466,13 +536,22 @@ fn one_call(
                 m.tainted = true;
             }
         }
-        let call = format!("fmi3EnterInitializationMode(startTime = {start:?}{})", if stop_defined { format!(", stopTime = {stop:?}") } else { String::new() });
+        let call = format!(
+            "fmi3EnterInitializationMode(startTime = {start:?}{})",
+            if stop_defined { format!(", stopTime = {stop:?}") } else { String::new() }
+        );
         return (call, verdict, status);
     }
     // Weighted towards the calls that move the state machine.
     let movers = [
-        F::ExitInitializationMode, F::EnterEventMode, F::EnterStepMode, F::EnterContinuousTimeMode, F::UpdateDiscreteStates,
-        F::Terminate, F::CompletedIntegratorStep, F::EnterInitializationMode,
+        F::ExitInitializationMode,
+        F::EnterEventMode,
+        F::EnterStepMode,
+        F::EnterContinuousTimeMode,
+        F::UpdateDiscreteStates,
+        F::Terminate,
+        F::CompletedIntegratorStep,
+        F::EnterInitializationMode,
     ];
     let f = if rng.chance(0.6) { *rng.pick(&movers).unwrap() } else { *rng.pick(table3::FUNCTIONS).unwrap() };
     if f == F::Reset && rng.chance(0.7) {
@@ -512,11 +591,7 @@ impl F {
     /// The get or set function of a type.
     #[allow(non_snake_case)]
     pub fn FUNCTIONS_BY_TYPE(ty: Ty, set: bool) -> F {
-        table3::FUNCTIONS
-            .iter()
-            .copied()
-            .find(|f| f.value_type() == Some((ty, set)))
-            .expect("a function per type")
+        table3::FUNCTIONS.iter().copied().find(|f| f.value_type() == Some((ty, set))).expect("a function per type")
     }
 }
 

@@ -124,7 +124,8 @@ fn lost_bytes(report: &str) -> Option<u64> {
     let mut found = false;
     for kind in ["definitely lost:", "indirectly lost:", "possibly lost:"] {
         if let Some(line) = report.lines().find(|l| l.contains(kind)) {
-            let number: String = line.split(kind).nth(1)?.split("bytes").next()?.chars().filter(|c| c.is_ascii_digit()).collect();
+            let number: String =
+                line.split(kind).nth(1)?.split("bytes").next()?.chars().filter(|c| c.is_ascii_digit()).collect();
             total += number.parse::<u64>().ok()?;
             found = true;
         }
@@ -143,7 +144,9 @@ pub fn leak_check(export: &fmukit::Export, test_name: &str, options: &Options) {
         return;
     }
     if Command::new("valgrind").arg("--version").output().is_err() {
-        eprintln!("fmukit-conformance: valgrind is not installed: the leak check is skipped (apt-get install valgrind)");
+        eprintln!(
+            "fmukit-conformance: valgrind is not installed: the leak check is skipped (apt-get install valgrind)"
+        );
         return;
     }
     let exe = std::env::current_exe().expect("the test binary's path");
@@ -160,7 +163,8 @@ pub fn leak_check(export: &fmukit::Export, test_name: &str, options: &Options) {
         if !text.contains("1 passed") && !String::from_utf8_lossy(&output.stdout).contains("1 passed") {
             panic!("fmukit-conformance: the re-run of {test_name} under valgrind with {n} cycles did not pass one test (is \"{test_name}\" this test's exact name?):\n{text}");
         }
-        let bytes = lost_bytes(&text).unwrap_or_else(|| panic!("fmukit-conformance: no leak summary in valgrind's report:\n{text}"));
+        let bytes = lost_bytes(&text)
+            .unwrap_or_else(|| panic!("fmukit-conformance: no leak summary in valgrind's report:\n{text}"));
         eprintln!("fmukit-conformance: {n} cycles: {bytes} bytes lost (valgrind)");
         lost.push((n, bytes, text));
     }

@@ -48,6 +48,9 @@
 //! what came back and what the standard says; [`check`] collects them all and
 //! panics with the list.
 
+// C signatures have many arguments; NaN-aware comparisons (`!(h > 0.0)`) are deliberate.
+#![allow(clippy::too_many_arguments, clippy::type_complexity, clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod describe;
 pub mod ffi;
 pub mod fuzz2;
@@ -95,7 +98,9 @@ impl fmt::Display for Kind {
             Kind::Fmi2CoSimulation => "FMI 2.0 Co-Simulation",
             Kind::Fmi2ModelExchange => "FMI 2.0 Model Exchange",
             Kind::Fmi3CoSimulation => "FMI 3.0 Co-Simulation (eventModeUsed = false)",
-            Kind::Fmi3CoSimulationEventMode => "FMI 3.0 Co-Simulation (eventModeUsed = true, earlyReturnAllowed = true)",
+            Kind::Fmi3CoSimulationEventMode => {
+                "FMI 3.0 Co-Simulation (eventModeUsed = true, earlyReturnAllowed = true)"
+            }
             Kind::Fmi3ModelExchange => "FMI 3.0 Model Exchange",
             Kind::Fmi3ScheduledExecution => "FMI 3.0 Scheduled Execution",
         })
@@ -248,11 +253,7 @@ pub fn kinds(fmu: &describe::FmuInfo) -> Vec<Kind> {
 pub fn check(export: &fmukit::Export, options: &Options) {
     let report = run(export, options);
     if !report.failures.is_empty() {
-        panic!(
-            "fmukit-conformance: {} failure(s):\n\n{}",
-            report.failures.len(),
-            report.failures.join("\n\n")
-        );
+        panic!("fmukit-conformance: {} failure(s):\n\n{}", report.failures.len(), report.failures.join("\n\n"));
     }
 }
 
@@ -299,11 +300,7 @@ pub fn run(export: &fmukit::Export, options: &Options) -> Report {
         let started = Instant::now();
         report.merge(runs::threads(export, &fmu, options));
         report.merge(runs::editions(export, &fmu, options));
-        eprintln!(
-            "fmukit-conformance: {}: threads and editions {:.2} s",
-            fmu.name,
-            started.elapsed().as_secs_f64()
-        );
+        eprintln!("fmukit-conformance: {}: threads and editions {:.2} s", fmu.name, started.elapsed().as_secs_f64());
     }
     report
 }

@@ -69,7 +69,9 @@ pub fn run3(api: fmukit::abi::fmi3::Api, fmu: &FmuInfo, options: &Options) -> Re
     let a = &i.api;
     // SAFETY: the instance's pointer.
     unsafe {
-        if !accepted((a.fmi3EnterInitializationMode)(i.c, 0, 0.0, start, 0, 0.0)) || !accepted((a.fmi3ExitInitializationMode)(i.c)) {
+        if !accepted((a.fmi3EnterInitializationMode)(i.c, 0, 0.0, start, 0, 0.0))
+            || !accepted((a.fmi3ExitInitializationMode)(i.c))
+        {
             return Err("initialization failed".into());
         }
     }
@@ -139,7 +141,7 @@ pub fn threads(export: &fmukit::Export, fmu: &FmuInfo, options: &Options) -> Rep
             }
         };
         let results: Vec<Result<Trace, String>> = std::thread::scope(|scope| {
-            let handles: Vec<_> = (0..options.threads.max(2)).map(|_| scope.spawn(|| run())).collect();
+            let handles: Vec<_> = (0..options.threads.max(2)).map(|_| scope.spawn(run)).collect();
             handles.into_iter().map(|h| h.join().unwrap_or_else(|_| Err("the thread panicked".into()))).collect()
         });
         for (k, result) in results.into_iter().enumerate() {
@@ -153,7 +155,9 @@ pub fn threads(export: &fmukit::Export, fmu: &FmuInfo, options: &Options) -> Rep
                         ));
                     }
                 }
-                Err(e) => report.fail(format!("[{}, {name}] thread {k}: the run fails when runs go at once: {e}", fmu.name)),
+                Err(e) => {
+                    report.fail(format!("[{}, {name}] thread {k}: the run fails when runs go at once: {e}", fmu.name))
+                }
             }
         }
     }
@@ -163,7 +167,8 @@ pub fn threads(export: &fmukit::Export, fmu: &FmuInfo, options: &Options) -> Rep
 /// The FMI 2.0 run against the FMI 3.0 run.
 pub fn editions(export: &fmukit::Export, fmu: &FmuInfo, options: &Options) -> Report {
     let mut report = Report::default();
-    let both = fmu.fmi2.as_ref().is_some_and(|e| e.co_simulation.is_some()) && fmu.fmi3.as_ref().is_some_and(|e| e.co_simulation.is_some());
+    let both = fmu.fmi2.as_ref().is_some_and(|e| e.co_simulation.is_some())
+        && fmu.fmi3.as_ref().is_some_and(|e| e.co_simulation.is_some());
     if !both {
         return report;
     }

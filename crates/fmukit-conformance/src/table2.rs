@@ -72,7 +72,11 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
     use State::*;
     use F::*;
     let me = kind == Kind::Fmi2ModelExchange;
-    let table: &'static str = if me { "FMI 2.0.5 §3.2.3 (the table of Model Exchange)" } else { "FMI 2.0.5 §4.2.4 (the table of Co-Simulation)" };
+    let table: &'static str = if me {
+        "FMI 2.0.5 §3.2.3 (the table of Model Exchange)"
+    } else {
+        "FMI 2.0.5 §4.2.4 (the table of Co-Simulation)"
+    };
     let legal = |states: &[State]| (if states.contains(&s) { Ok } else { Error }, table);
     let interface = if me { e.model_exchange.as_ref() } else { e.co_simulation.as_ref() };
     if let Some((ty, set)) = f.value_type() {
@@ -189,7 +193,12 @@ pub fn reach(api: Api, fmu: &FmuInfo, kind: Kind, s: State) -> Result<(Instance2
         return Ok((i, c, calls));
     }
     // SAFETY (every call): the instance's pointer, legal arguments.
-    step(&mut calls, format!("fmi2SetupExperiment(startTime = {})", c.start), unsafe { (a.fmi2SetupExperiment)(i.c, 0, 0.0, c.start, 0, 0.0) }, &i)?;
+    step(
+        &mut calls,
+        format!("fmi2SetupExperiment(startTime = {})", c.start),
+        unsafe { (a.fmi2SetupExperiment)(i.c, 0, 0.0, c.start, 0, 0.0) },
+        &i,
+    )?;
     step(&mut calls, "fmi2EnterInitializationMode".into(), unsafe { (a.fmi2EnterInitializationMode)(i.c) }, &i)?;
     if s == State::InitializationMode {
         return Ok((i, c, calls));
@@ -239,7 +248,8 @@ pub fn probe(i: &Instance2, s: State, c: &Ctx) -> bool {
     unsafe {
         match s {
             State::Instantiated => {
-                accepted((a.fmi2SetupExperiment)(i.c, 0, 0.0, c.start, 0, 0.0)) && accepted((a.fmi2EnterInitializationMode)(i.c))
+                accepted((a.fmi2SetupExperiment)(i.c, 0, 0.0, c.start, 0, 0.0))
+                    && accepted((a.fmi2EnterInitializationMode)(i.c))
             }
             State::InitializationMode => accepted((a.fmi2ExitInitializationMode)(i.c)),
             State::EventMode => accepted((a.fmi2EnterContinuousTimeMode)(i.c)),
@@ -249,7 +259,8 @@ pub fn probe(i: &Instance2, s: State, c: &Ctx) -> bool {
             }
             State::StepMode => accepted((a.fmi2DoStep)(i.c, c.time, c.step, 1)),
             State::Terminated => {
-                accepted((a.fmi2GetReal)(i.c, null(), 0, null_mut())) && !accepted((a.fmi2SetReal)(i.c, null(), 0, null()))
+                accepted((a.fmi2GetReal)(i.c, null(), 0, null_mut()))
+                    && !accepted((a.fmi2SetReal)(i.c, null(), 0, null()))
             }
             _ => false,
         }
@@ -326,7 +337,8 @@ pub fn call(i: &Instance2, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
             DeSerializeFMUstate => {
                 let me = kind == Kind::Fmi2ModelExchange;
                 let bytes = i.blob().or_else(|| Instance2::new(i.api, e, me, "donor").ok().and_then(|d| d.blob()));
-                let bytes: Vec<std::ffi::c_char> = bytes.unwrap_or_default().into_iter().map(|b| b as std::ffi::c_char).collect();
+                let bytes: Vec<std::ffi::c_char> =
+                    bytes.unwrap_or_default().into_iter().map(|b| b as std::ffi::c_char).collect();
                 let mut state = null_mut();
                 let status = (a.fmi2DeSerializeFMUstate)(i.c, bytes.as_ptr(), bytes.len(), &mut state);
                 if !state.is_null() {
@@ -342,7 +354,15 @@ pub fn call(i: &Instance2, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
                 };
                 let seed = vec![1.0; known.len()];
                 let mut out = vec![0.0; unknown.len()];
-                (a.fmi2GetDirectionalDerivative)(i.c, unknown.as_ptr(), unknown.len(), known.as_ptr(), known.len(), seed.as_ptr(), out.as_mut_ptr())
+                (a.fmi2GetDirectionalDerivative)(
+                    i.c,
+                    unknown.as_ptr(),
+                    unknown.len(),
+                    known.as_ptr(),
+                    known.len(),
+                    seed.as_ptr(),
+                    out.as_mut_ptr(),
+                )
             }
             SetRealInputDerivatives => match input {
                 Some(u) => (a.fmi2SetRealInputDerivatives)(i.c, &u, 1, &1, &0.0),
@@ -415,7 +435,9 @@ pub fn check(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             let before = if e.fmu_states() { i.blob() } else { None };
             i.log.clear();
             let status = {
-                let _watch = crate::watchdog::watch(options.call_time_limit, || format!("{head} {}, {}", calls.join(", "), f.name()));
+                let _watch = crate::watchdog::watch(options.call_time_limit, || {
+                    format!("{head} {}, {}", calls.join(", "), f.name())
+                });
                 call(&i, e, kind, f, s, &c)
             };
             let sequence = format!("{}, {}", calls.join(", "), f.name());
@@ -436,7 +458,9 @@ pub fn check(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
                 let next = after(f, kind, s);
                 let moved = if f == F::DoStep { Ctx { time: c.time + c.step, ..c } } else { c };
                 if !probe(&i, next, &moved) {
-                    report.fail(format!("{head} {sequence} → {status:?}, but the instance is not in {next:?} afterwards"));
+                    report.fail(format!(
+                        "{head} {sequence} → {status:?}, but the instance is not in {next:?} afterwards"
+                    ));
                 }
                 continue;
             }
@@ -452,7 +476,9 @@ pub fn check(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
                 }
             }
             if !probe(&i, s, &c) {
-                report.fail(format!("{head} {sequence} → {status:?}, and the instance left {s:?} (a refused call must change nothing)"));
+                report.fail(format!(
+                    "{head} {sequence} → {status:?}, and the instance left {s:?} (a refused call must change nothing)"
+                ));
             }
         }
         variable_cells(api, fmu, kind, s, &head, &mut report);
@@ -541,7 +567,10 @@ fn reset_cell(api: Api, fmu: &FmuInfo, kind: Kind, s: State, head: &str, report:
         changed.join(", ")
     );
     if !statuses.iter().all(|s| accepted(*s)) {
-        report.fail(format!("{head} {sequence} → {statuses:?} (\"{}\"); fmi2Reset is legal in every state (§3.2.3, §4.2.4)", i.last_message()));
+        report.fail(format!(
+            "{head} {sequence} → {statuses:?} (\"{}\"); fmi2Reset is legal in every state (§3.2.3, §4.2.4)",
+            i.last_message()
+        ));
         return;
     }
     for v in e.vars.iter().filter(|v| (v.is_parameter() || v.input()) && v.start.len() == 1) {

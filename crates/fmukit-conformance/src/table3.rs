@@ -311,12 +311,15 @@ pub fn reach(api: Api, fmu: &FmuInfo, kind: Kind, s: State) -> Result<(Instance3
     let e = fmu.fmi3.as_ref().ok_or("no FMI 3.0")?;
     let i = Instance3::new(api, e, make(kind), "conformance", true)?;
     let mut c = ctx(fmu);
-    let mut calls = vec![format!("fmi3Instantiate{}", match kind {
-        Kind::Fmi3ModelExchange => "ModelExchange".to_string(),
-        Kind::Fmi3ScheduledExecution => "ScheduledExecution".to_string(),
-        Kind::Fmi3CoSimulation => "CoSimulation(eventModeUsed = false)".to_string(),
-        _ => "CoSimulation(eventModeUsed = true, earlyReturnAllowed = true)".to_string(),
-    })];
+    let mut calls = vec![format!(
+        "fmi3Instantiate{}",
+        match kind {
+            Kind::Fmi3ModelExchange => "ModelExchange".to_string(),
+            Kind::Fmi3ScheduledExecution => "ScheduledExecution".to_string(),
+            Kind::Fmi3CoSimulation => "CoSimulation(eventModeUsed = false)".to_string(),
+            _ => "CoSimulation(eventModeUsed = true, earlyReturnAllowed = true)".to_string(),
+        }
+    )];
     let step = |calls: &mut Vec<String>, name: String, status: Status, i: &Instance3| {
         calls.push(name.clone());
         if accepted(status) {
@@ -349,7 +352,12 @@ pub fn reach(api: Api, fmu: &FmuInfo, kind: Kind, s: State) -> Result<(Instance3
         Kind::Fmi3ModelExchange if s == State::ContinuousTimeMode => {
             settle(&i).map_err(|m| format!("{}, {m}", calls.join(", ")))?;
             calls.push("fmi3UpdateDiscreteStates".into());
-            step(&mut calls, "fmi3EnterContinuousTimeMode".into(), unsafe { (a.fmi3EnterContinuousTimeMode)(i.c) }, &i)?;
+            step(
+                &mut calls,
+                "fmi3EnterContinuousTimeMode".into(),
+                unsafe { (a.fmi3EnterContinuousTimeMode)(i.c) },
+                &i,
+            )?;
             State::ContinuousTimeMode
         }
         Kind::Fmi3CoSimulationEventMode if s != State::EventMode => {
@@ -389,7 +397,9 @@ pub fn probe(i: &Instance3, kind: Kind, s: State, c: &Ctx) -> bool {
                 accepted((a.fmi3ExitConfigurationMode)(i.c))
                     && accepted((a.fmi3EnterInitializationMode)(i.c, 0, 0.0, c.start, 0, 0.0))
             }
-            State::ReconfigurationMode => accepted((a.fmi3ExitConfigurationMode)(i.c)) && accepted((a.fmi3Terminate)(i.c)),
+            State::ReconfigurationMode => {
+                accepted((a.fmi3ExitConfigurationMode)(i.c)) && accepted((a.fmi3Terminate)(i.c))
+            }
             State::InitializationMode => accepted((a.fmi3ExitInitializationMode)(i.c)),
             State::EventMode if kind == Kind::Fmi3ModelExchange => accepted((a.fmi3EnterContinuousTimeMode)(i.c)),
             State::EventMode => accepted((a.fmi3EnterStepMode)(i.c)),
@@ -485,7 +495,11 @@ pub fn call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
         if ty == Ty::Clock {
             let clock = e.vars.iter().find(|v| v.ty == Ty::Clock && (!set || v.input_clock));
             let vrs: Vec<u32> = clock.map(|v| vec![v.vr]).unwrap_or_default();
-            return if set { i.set(ty, &vrs, &vec![Val::Bool(false); vrs.len()]) } else { i.get(ty, &vrs, vrs.len()).0 };
+            return if set {
+                i.set(ty, &vrs, &vec![Val::Bool(false); vrs.len()])
+            } else {
+                i.get(ty, &vrs, vrs.len()).0
+            };
         }
         if set {
             let v = e.vars.iter().find(|v| v.ty == ty && may_set(kind, s, v) == Expect::Ok);
@@ -519,7 +533,15 @@ pub fn call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
                 }
                 let n = if accepted(counted) { n } else { 0 };
                 let (mut d, mut v, mut x, mut k) = (vec![0usize; n], vec![0u32; n], vec![0usize; n], vec![0i32; n]);
-                (a.fmi3GetVariableDependencies)(i.c, any_vr, d.as_mut_ptr(), v.as_mut_ptr(), x.as_mut_ptr(), k.as_mut_ptr(), n)
+                (a.fmi3GetVariableDependencies)(
+                    i.c,
+                    any_vr,
+                    d.as_mut_ptr(),
+                    v.as_mut_ptr(),
+                    x.as_mut_ptr(),
+                    k.as_mut_ptr(),
+                    n,
+                )
             }
             GetFMUState | SetFMUState | FreeFMUState | SerializedFMUStateSize | SerializeFMUState => {
                 let mut state = null_mut();
@@ -543,9 +565,9 @@ pub fn call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
             }
             DeserializeFMUState => {
                 // A blob of this same instance, taken where it can be (else of a fresh one).
-                let bytes = i.blob().or_else(|| {
-                    Instance3::new(i.api, e, make(kind), "donor", false).ok().and_then(|d| d.blob())
-                });
+                let bytes = i
+                    .blob()
+                    .or_else(|| Instance3::new(i.api, e, make(kind), "donor", false).ok().and_then(|d| d.blob()));
                 let bytes = bytes.unwrap_or_default();
                 let mut state = null_mut();
                 let status = (a.fmi3DeserializeFMUState)(i.c, bytes.as_ptr(), bytes.len(), &mut state);
@@ -684,7 +706,11 @@ pub fn check(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             if wrong {
                 report.fail(format!(
                     "{head} {sequence} → {status:?} (last message: \"{message}\"); the standard says {} here: {why}",
-                    if expect == Expect::Ok { "it is legal (must not return Error)" } else { "it is not allowed (must return Error)" },
+                    if expect == Expect::Ok {
+                        "it is legal (must not return Error)"
+                    } else {
+                        "it is not allowed (must return Error)"
+                    },
                 ));
                 continue;
             }
@@ -692,7 +718,9 @@ pub fn check(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
                 let next = after(f, kind, s);
                 let moved = if f == F::DoStep { Ctx { time: c.time + c.step, ..c } } else { c };
                 if !probe(&i, kind, next, &moved) {
-                    report.fail(format!("{head} {sequence} → {status:?}, but the instance is not in {next:?} afterwards"));
+                    report.fail(format!(
+                        "{head} {sequence} → {status:?}, but the instance is not in {next:?} afterwards"
+                    ));
                 }
                 continue;
             }
@@ -706,7 +734,9 @@ pub fn check(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
                 }
             }
             if !probe(&i, kind, s, &c) {
-                report.fail(format!("{head} {sequence} → {status:?}, and the instance left {s:?} (a refused call must change nothing)"));
+                report.fail(format!(
+                    "{head} {sequence} → {status:?}, and the instance left {s:?} (a refused call must change nothing)"
+                ));
             }
         }
         variable_cells(api, fmu, kind, s, &head, &mut report);
@@ -750,7 +780,14 @@ fn variable_cells(api: Api, fmu: &FmuInfo, kind: Kind, s: State, head: &str, rep
                 }
             }
         }
-        if matches!(s, State::InitializationMode | State::EventMode | State::ContinuousTimeMode | State::StepMode | State::Terminated) {
+        if matches!(
+            s,
+            State::InitializationMode
+                | State::EventMode
+                | State::ContinuousTimeMode
+                | State::StepMode
+                | State::Terminated
+        ) {
             report.cells += 1;
             let (status, _) = i.get(v.ty, &[v.vr], v.n);
             if !accepted(status) {
@@ -785,11 +822,16 @@ fn reset_cell(api: Api, fmu: &FmuInfo, kind: Kind, s: State, head: &str, report:
     let enter = unsafe { (a.fmi3EnterInitializationMode)(i.c, 0, 0.0, c.start, 0, 0.0) };
     let sequence = format!("{}, set {}, fmi3Reset, fmi3EnterInitializationMode", calls.join(", "), changed.join(", "));
     if !accepted(reset) || !accepted(enter) {
-        report.fail(format!("{head} {sequence} → {reset:?}, {enter:?} (\"{}\"): fmi3Reset is legal in every state (§2.3.1)", i.last_message()));
+        report.fail(format!(
+            "{head} {sequence} → {reset:?}, {enter:?} (\"{}\"): fmi3Reset is legal in every state (§2.3.1)",
+            i.last_message()
+        ));
         return;
     }
     for v in e.vars.iter().filter(|v| {
-        (v.is_parameter() || v.input() || v.causality == Causality::StructuralParameter) && v.ty != Ty::Clock && v.start.len() == v.n
+        (v.is_parameter() || v.input() || v.causality == Causality::StructuralParameter)
+            && v.ty != Ty::Clock
+            && v.start.len() == v.n
     }) {
         let (status, got) = i.get(v.ty, &[v.vr], v.n);
         if !accepted(status) || got.len() != v.start.len() || got.iter().zip(&v.start).any(|(a, b)| !a.same(b)) {

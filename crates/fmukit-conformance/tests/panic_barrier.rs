@@ -4,9 +4,9 @@
 //! `fmi*FreeInstance`, which frees it, and nothing aborts the process.
 
 use fmukit::prelude::*;
+use fmukit::Status;
 use fmukit_conformance::describe::FmuInfo;
 use fmukit_conformance::ffi::{accepted, Instance2, Instance3, Make3};
-use fmukit::Status;
 use std::cell::Cell;
 use std::ptr::{null, null_mut};
 
@@ -115,7 +115,11 @@ fn poisoned3(i: &Instance3, what: &str) {
     };
     for (name, status) in later {
         assert_eq!(status, Status::Error, "{what}: after the panic {name} must return Error");
-        assert!(i.last_message().contains("FreeInstance"), "{what}: {name} refused without saying why: {}", i.last_message());
+        assert!(
+            i.last_message().contains("FreeInstance"),
+            "{what}: {name} refused without saying why: {}",
+            i.last_message()
+        );
     }
 }
 
@@ -132,7 +136,11 @@ fn poisoned2(i: &Instance2, what: &str) {
     };
     for (name, status) in later {
         assert_eq!(status, Status::Error, "{what}: after the panic {name} must return Error");
-        assert!(i.last_message().contains("FreeInstance"), "{what}: {name} refused without saying why: {}", i.last_message());
+        assert!(
+            i.last_message().contains("FreeInstance"),
+            "{what}: {name} refused without saying why: {}",
+            i.last_message()
+        );
     }
 }
 
@@ -153,13 +161,43 @@ fn every_fmi3_call_that_reaches_a_panicking_model_returns_error_and_poisons_the_
     // (what, how many setup calls before arming: 0 Instantiated, 1 Initialization Mode, 2 running, the call)
     let cs = Make3::CoSimulation { event_mode: false, early_return: false };
     let calls: Vec<(Make3, Step)> = vec![
-        (cs, ("fmi3SetFloat64 in Instantiated", 0, Box::new(|i| i.set(fmukit_conformance::describe::Ty::F64, &[3], &[fmukit_conformance::describe::Val::F64(2.0)])))),
-        (cs, ("fmi3EnterInitializationMode", 0, Box::new(|i| unsafe { (i.api.fmi3EnterInitializationMode)(i.c, 0, 0.0, 0.0, 0, 0.0) }))),
-        (cs, ("fmi3GetFloat64 in Initialization Mode", 1, Box::new(|i| i.get(fmukit_conformance::describe::Ty::F64, &[1], 1).0))),
+        (
+            cs,
+            (
+                "fmi3SetFloat64 in Instantiated",
+                0,
+                Box::new(|i| {
+                    i.set(fmukit_conformance::describe::Ty::F64, &[3], &[fmukit_conformance::describe::Val::F64(2.0)])
+                }),
+            ),
+        ),
+        (
+            cs,
+            (
+                "fmi3EnterInitializationMode",
+                0,
+                Box::new(|i| unsafe { (i.api.fmi3EnterInitializationMode)(i.c, 0, 0.0, 0.0, 0, 0.0) }),
+            ),
+        ),
+        (
+            cs,
+            (
+                "fmi3GetFloat64 in Initialization Mode",
+                1,
+                Box::new(|i| i.get(fmukit_conformance::describe::Ty::F64, &[1], 1).0),
+            ),
+        ),
         (cs, ("fmi3ExitInitializationMode", 1, Box::new(|i| unsafe { (i.api.fmi3ExitInitializationMode)(i.c) }))),
         (cs, ("fmi3DoStep", 2, Box::new(|i| i.do_step(0.0, 0.1).0))),
         (Make3::ModelExchange, ("fmi3UpdateDiscreteStates", 2, Box::new(|i| i.update_discrete_states().0))),
-        (Make3::ModelExchange, ("fmi3GetContinuousStateDerivatives", 2, Box::new(|i| unsafe { (i.api.fmi3GetContinuousStateDerivatives)(i.c, [0.0].as_mut_ptr(), 1) }))),
+        (
+            Make3::ModelExchange,
+            (
+                "fmi3GetContinuousStateDerivatives",
+                2,
+                Box::new(|i| unsafe { (i.api.fmi3GetContinuousStateDerivatives)(i.c, [0.0].as_mut_ptr(), 1) }),
+            ),
+        ),
     ];
     for (make, (what, setup, call)) in calls {
         let i = Instance3::new(FMUKIT.fmi3, e, make, "panicking", true).unwrap();
@@ -184,7 +222,14 @@ fn every_fmi2_call_that_reaches_a_panicking_model_returns_error_and_poisons_the_
     let e = fmu.fmi2.as_ref().unwrap();
     type Call = Box<dyn Fn(&Instance2) -> Status>;
     let calls: Vec<(bool, &str, usize, Call)> = vec![
-        (false, "fmi2SetReal in Instantiated", 0, Box::new(|i| i.set(fmukit_conformance::describe::Ty::F64, &[3], &[fmukit_conformance::describe::Val::F64(2.0)]))),
+        (
+            false,
+            "fmi2SetReal in Instantiated",
+            0,
+            Box::new(|i| {
+                i.set(fmukit_conformance::describe::Ty::F64, &[3], &[fmukit_conformance::describe::Val::F64(2.0)])
+            }),
+        ),
         (false, "fmi2EnterInitializationMode", 0, Box::new(|i| unsafe { (i.api.fmi2EnterInitializationMode)(i.c) })),
         (false, "fmi2DoStep", 2, Box::new(|i| unsafe { (i.api.fmi2DoStep)(i.c, 0.0, 0.1, 1) })),
         (true, "fmi2NewDiscreteStates", 2, Box::new(|i| fmukit_conformance::table2::new_discrete_states(i).0)),

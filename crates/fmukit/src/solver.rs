@@ -112,7 +112,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
             ));
         }
         let internal_steps = h / state.step;
-        if !(internal_steps <= MAX_INTERNAL_STEPS) {
+        if internal_steps.is_nan() || internal_steps > MAX_INTERNAL_STEPS {
             return Err(format!(
                 "communicationStepSize = {h} needs {internal_steps:e} internal steps of {} s; at most {MAX_INTERNAL_STEPS:e} per fmi*DoStep",
                 state.step
