@@ -481,8 +481,14 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             Causality::Output | Causality::Local
                 if matches!(family, Family::Real | Family::Float32)
                     && ((phase == Phase::ContinuousTimeMode && self.options.interface == Interface::ModelExchange)
-                        || (phase == Phase::EventMode && self.options.edition == Edition::Fmi3 && !variable.reinit))
-                    && self.description.variables.derivatives().any(|d| d.derivative_of == Some(variable.value_reference)) =>
+                        || (phase == Phase::EventMode
+                            && self.options.edition == Edition::Fmi3
+                            && !variable.reinit))
+                    && self
+                        .description
+                        .variables
+                        .derivatives()
+                        .any(|d| d.derivative_of == Some(variable.value_reference)) =>
             {
                 Ok(())
             }
