@@ -6,7 +6,10 @@ made the committed results from the Reference FMUs
 same bytes: every value printed with 17 significant digits, so bit for bit.
 
 Where the arithmetic differs, the case is listed in TOLERANT with the reason
-and compared to 1e-12 relative instead.
+and compared to 1e-12 relative instead. Variables a port has beyond the
+Reference FMU (BEYOND_THE_REFERENCE) are recorded too; their columns are
+taken out of the port's CSV before the comparison, and their own tests check
+them.
 
 The ports are bundled by scripts/bundle_reference_ports.sh into
 target/reference-fmu/{2.0,3.0}/ (REFERENCE_FMUS names another folder).
@@ -25,6 +28,12 @@ CASES = json.loads((DATA / "cases.json").read_text())["cases"]
 
 # "<Model>/<case>": why the port's arithmetic differs from the Reference FMU's.
 TOLERANT = {}
+
+# "<Model>": the variables the port declares beyond the Reference FMU v0.0.39 (and where they are checked).
+BEYOND_THE_REFERENCE = {
+    # reference/feedthrough/tests/arrays.rs, tests/python/test_feedthrough_arrays.py
+    "Feedthrough": {"Float64_array_input", "Float64_array_output"},
+}
 
 
 def fmus_folder():
@@ -46,9 +55,12 @@ def port_results(tmp_path_factory):
     models = sorted({c["model"] for c in CASES if ported(c["model"])})
     if not models:
         pytest.skip(f"no ported FMU in {fmus_folder()}: run scripts/bundle_reference_ports.sh")
+    # The ids of cases.json only: the script would also try the cases it could not
+    # generate from the Reference FMUs (`not_generated`), and stop when a port runs one.
+    ids = [c["id"] for c in CASES if c["model"] in models]
     subprocess.run(
         [sys.executable, str(DATA / "make_reference_data.py"), "--fmus", str(fmus_folder()), "--out", str(out),
-         "--only", *[f"{m}/" for m in models]],
+         "--only", *ids],
         check=True, capture_output=True, text=True,
     )
     return out
@@ -58,12 +70,37 @@ def numbers(line):
     return [field for field in line.split(",")]
 
 
+def raw_fields(line):
+    """The fields of one CSV line as written (quotes kept): commas inside quotes do not split."""
+    fields, start, quoted = [], 0, False
+    for i, c in enumerate(line):
+        if c == '"':
+            quoted = not quoted
+        elif c == "," and not quoted:
+            fields.append(line[start:i])
+            start = i + 1
+    fields.append(line[start:])
+    return fields
+
+
+def without_columns(text, names):
+    """The CSV `text` without the columns whose (quoted) header is one of `names`."""
+    lines = text.split("\n")
+    header = raw_fields(lines[0])
+    keep = [i for i, name in enumerate(header) if name.strip('"') not in names]
+    assert len(keep) == len(header) - len(names), f"expected the columns {sorted(names)} in {header}"
+    return "\n".join(",".join(raw_fields(line)[i] for i in keep) if line else line for line in lines)
+
+
 @pytest.mark.parametrize("case", CASES, ids=[c["id"] for c in CASES])
 def test_port_equals_the_reference_fmu(case, port_results):
     if not ported(case["model"]):
         pytest.skip(f"{case['model']} is not ported")
     ours = (port_results / case["file"]).read_text()
     theirs = (DATA / case["file"]).read_text()
+    beyond = BEYOND_THE_REFERENCE.get(case["model"], set())
+    if beyond and case["edition"] == "3.0":
+        ours = without_columns(ours, beyond)
     if case["id"] not in TOLERANT:
         assert ours == theirs, f"{case['id']}: the port's results differ from the Reference FMU's"
         return
