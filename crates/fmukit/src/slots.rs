@@ -42,6 +42,11 @@ pub trait CoSimulationSlot<M: Model>: 'static {
     fn current_time(state: &Self::State, time: f64) -> f64;
     /// FMI 3.0 Event Mode in Co-Simulation: handles what is due now.
     fn update_discrete_states(model: &mut M, state: &mut Self::State) -> ModelResult<EventUpdate>;
+    /// FMI 3.0 Reconfiguration Mode ended: structural parameters may have
+    /// changed the number of continuous states and event indicators to `sizes`.
+    fn reconfigured(_model: &mut M, _state: &mut Self::State, _sizes: crate::solver::Sizes) -> ModelResult {
+        Ok(())
+    }
     fn encode_state(state: &Self::State, w: &mut Writer);
     fn decode_state(r: &mut Reader<'_>) -> ModelResult<Self::State>;
 }

@@ -156,6 +156,19 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         model.update_discrete_states()
     }
 
+    /// Sizes the scratch vectors for the states and indicators there are now,
+    /// and reads the indicators afresh (the parameters changed them), as the
+    /// Reference FMUs do when a configuration mode ends. Nothing changes on error.
+    fn reconfigured(model: &mut M, state: &mut SolverState, sizes: Sizes) -> ModelResult {
+        let mut indicators = vec![0.0; sizes.indicators];
+        model.event_indicators(&mut indicators)?;
+        state.indicators = indicators;
+        state.z = vec![0.0; sizes.indicators];
+        state.x = vec![0.0; sizes.states];
+        state.dx = vec![0.0; sizes.states];
+        Ok(())
+    }
+
     fn encode_state(state: &SolverState, w: &mut Writer) {
         w.f64(state.step);
         w.f64(state.start_time);

@@ -454,6 +454,12 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     pub fn exit_configuration_mode(&mut self) -> CallResult {
         self.require("ExitConfigurationMode", &[Phase::ConfigurationMode, Phase::ReconfigurationMode])?;
         self.model.exit_configuration_mode()?;
+        if self.phase == Phase::ReconfigurationMode && self.options.interface == Interface::CoSimulation {
+            // The arrays resize as Reconfiguration Mode ends (FMI 3.0.2 §2.3.7): so do
+            // the solver's states and event indicators, sized at initialization.
+            let sizes = self.sizes()?;
+            C::Cs::reconfigured(&mut self.model, &mut self.solver, sizes)?;
+        }
         self.phase = match self.phase {
             Phase::ConfigurationMode => Phase::Instantiated,
             _ => self.reconfigured_from,
