@@ -5,7 +5,10 @@
 //! failure names the variable and the rule.
 
 use crate::description::Interfaces;
-use crate::variables::{Causality, Dimension, Editions, Initial, Start, ValueType, Variability, Variable, Variables};
+use crate::variables::{
+    Causality, ClockAttributes, Dimension, Editions, Initial, IntervalVariability, Start, ValueType, Variability,
+    Variable, Variables,
+};
 
 /// Checks `table` offering `interfaces`; the first inconsistency, as a message.
 pub fn check<B: Copy + PartialEq>(table: &Variables<B>, interfaces: &Interfaces) -> Result<(), String> {
@@ -144,13 +147,48 @@ fn check_variable<B: Copy + PartialEq>(
         if !matches!(v.causality, Causality::Input | Causality::Output | Causality::Local) {
             return Err("a clock's causality is input, output or local".into());
         }
-        if clock.interval_variability == crate::variables::IntervalVariability::Constant && clock.interval.is_none() {
-            return Err("a constant clock needs its interval (intervalDecimal)".into());
+        check_clock(v, clock, interfaces)?;
+    }
+    Ok(())
+}
+
+/// The attributes of a clock (FMI 3.0.2 §2.4.4, the attributes of `ClockType`;
+/// §2.2.8.2, the table of Clock types).
+fn check_clock<B>(v: &Variable<B>, clock: ClockAttributes, interfaces: &Interfaces) -> Result<(), String> {
+    use IntervalVariability::*;
+    let periodic = matches!(clock.interval_variability, Constant | Fixed | Tunable);
+    if v.causality == Causality::Output && clock.interval_variability != Triggered {
+        return Err("an output clock's intervalVariability must be triggered".into());
+    }
+    if v.causality == Causality::Output && clock.priority.is_some() {
+        return Err("an output clock must not have a priority".into());
+    }
+    if interfaces.scheduled_execution && v.causality == Causality::Input && clock.priority.is_none() {
+        return Err("in Scheduled Execution every input clock needs a priority".into());
+    }
+    if interfaces.scheduled_execution && v.causality == Causality::Local {
+        return Err("local clocks are not allowed in Scheduled Execution".into());
+    }
+    if clock.interval_variability == Constant && clock.interval.is_none() {
+        return Err("a constant clock needs its interval (intervalDecimal)".into());
+    }
+    if let Some(interval) = clock.interval {
+        if !periodic {
+            return Err(format!(
+                "intervalDecimal is for periodic clocks (constant, fixed, tunable), not {}",
+                clock.interval_variability.name()
+            ));
         }
-        if let Some(interval) = clock.interval {
-            if !(interval.is_finite() && interval > 0.0) {
-                return Err(format!("intervalDecimal = {interval} must be finite and > 0"));
-            }
+        if !(interval.is_finite() && interval > 0.0) {
+            return Err(format!("intervalDecimal = {interval} must be finite and > 0"));
+        }
+    }
+    if let Some(shift) = clock.shift {
+        if clock.interval.is_none() {
+            return Err("shiftDecimal needs intervalDecimal".into());
+        }
+        if !(shift.is_finite() && shift >= 0.0) {
+            return Err(format!("shiftDecimal = {shift} must be finite and >= 0"));
         }
     }
     Ok(())

@@ -109,8 +109,8 @@ pub use description::{CoSimulationAttributes, Description, Interfaces};
 pub use export::Export;
 pub use instance::{CallError, CallResult, Family, Interface, Options, Phase};
 pub use model::{
-    CoSimulation, Context, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
-    Value,
+    CoSimulation, Context, Derivatives, EventUpdate, Interval, Model, ModelExchange, ModelResult, ScheduledExecution,
+    Snapshot, Value,
 };
 pub use registry::{fmu, DescriptionInfo, Fmu, FmuBuilder, Registry};
 pub use variables::{
@@ -123,8 +123,8 @@ pub use variables::{
 pub mod prelude {
     pub use crate::codec::{Reader, Writer};
     pub use crate::model::{
-        CoSimulation, Context, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution,
-        Snapshot, Value,
+        CoSimulation, Context, Derivatives, EventUpdate, Interval, Model, ModelExchange, ModelResult,
+        ScheduledExecution, Snapshot, Value,
     };
     pub use crate::registry::{fmu, Fmu, Registry};
     pub use crate::variables::{

@@ -313,9 +313,11 @@ pub trait ScheduledExecution: Model {
     fn activate_model_partition(&mut self, clock: &Variable<Self::Binding>, time: f64) -> ModelResult;
 
     /// `fmi3GetIntervalDecimal` of a clock whose interval is not constant
-    /// (`None`: not known yet / not defined).
-    fn interval(&mut self, _clock: &Variable<Self::Binding>) -> ModelResult<Option<f64>> {
-        Ok(None)
+    /// (a countdown clock: what its last announcement said). The model keeps
+    /// the qualifier, as FMI 3.0.2 §2.2.8.4 defines it: [`Interval::Changed`]
+    /// the first time a new interval is read, [`Interval::Unchanged`] after.
+    fn interval(&mut self, _clock: &Variable<Self::Binding>) -> ModelResult<Interval> {
+        Ok(Interval::NotYetKnown)
     }
 
     /// `fmi3GetClock` of an output clock: whether it ticked in the last
@@ -323,6 +325,20 @@ pub trait ScheduledExecution: Model {
     fn output_clock(&mut self, _clock: &Variable<Self::Binding>) -> ModelResult<bool> {
         Ok(false)
     }
+}
+
+/// What `fmi3GetIntervalDecimal` reports of a clock whose interval the model
+/// decides: the interval and its qualifier (FMI 3.0.2 §2.2.8.4, `fmi3IntervalQualifier`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Interval {
+    /// `fmi3IntervalNotYetKnown`: a countdown clock whose interval has never been known.
+    #[default]
+    NotYetKnown,
+    /// `fmi3IntervalUnchanged`: the interval last reported as changed, still valid.
+    Unchanged(f64),
+    /// `fmi3IntervalChanged`: a new interval (a countdown clock's: counted from
+    /// the activation that announced it). Reported once; then it is unchanged.
+    Changed(f64),
 }
 
 /// Exact partial derivatives: `∂ unknown / ∂ known` at the current point.

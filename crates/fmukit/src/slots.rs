@@ -10,7 +10,7 @@ use std::marker::PhantomData;
 use crate::codec::{Reader, Writer};
 use crate::description::CoSimulationAttributes;
 use crate::model::{
-    CoSimulation, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
+    CoSimulation, Derivatives, EventUpdate, Interval, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
 };
 use crate::variables::Variable;
 
@@ -240,7 +240,7 @@ pub trait ScheduledSlot<M: Model>: 'static {
     const OFFERED: bool;
     fn partitions() -> &'static [M::Binding];
     fn activate(model: &mut M, clock: &Variable<M::Binding>, time: f64) -> ModelResult;
-    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Option<f64>>;
+    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Interval>;
     fn output_clock(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<bool>;
 }
 
@@ -252,8 +252,8 @@ impl<M: Model> ScheduledSlot<M> for Off {
     fn activate(_: &mut M, _: &Variable<M::Binding>, _: f64) -> ModelResult {
         not_offered("Scheduled Execution")
     }
-    fn interval(_: &mut M, _: &Variable<M::Binding>) -> ModelResult<Option<f64>> {
-        Ok(None)
+    fn interval(_: &mut M, _: &Variable<M::Binding>) -> ModelResult<Interval> {
+        Ok(Interval::NotYetKnown)
     }
     fn output_clock(_: &mut M, _: &Variable<M::Binding>) -> ModelResult<bool> {
         Ok(false)
@@ -268,7 +268,7 @@ impl<M: ScheduledExecution> ScheduledSlot<M> for On {
     fn activate(model: &mut M, clock: &Variable<M::Binding>, time: f64) -> ModelResult {
         model.activate_model_partition(clock, time)
     }
-    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Option<f64>> {
+    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Interval> {
         model.interval(clock)
     }
     fn output_clock(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<bool> {

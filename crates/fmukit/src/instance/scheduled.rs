@@ -2,16 +2,23 @@
 //! importer's scheduler activates the model partition of an input clock at
 //! each of its ticks with `fmi3ActivateModelPartition`.
 //!
-//! fmukit checks what FMI 3.0 §5.2.1 requires of every activation before the
+//! fmukit checks what FMI 3.0.2 §5.2.1 requires of every activation before the
 //! model sees it: a Scheduled Execution instance in Clock Activation Mode, an
 //! input clock with a partition, a finite activation time not before the start
-//! time and later than the previous activation of the same clock; for a
-//! clock of constant interval also that the time is a tick of its grid
-//! `startTime + shift + k·interval` (within 1e-9 of the interval) and the next
-//! one (no tick skipped: the scheduler activates every tick).
+//! time and later than the previous activation of the same clock (once per
+//! clock and time, strictly increasing); for a clock of constant interval also
+//! that the time is a tick of its grid `startTime + shift + k·interval`
+//! (§2.2.8.2, periodic clocks; within 1e-9 of the interval) and the next one
+//! (no tick skipped: the scheduler activates every tick).
+//!
+//! Only periodic clocks have a grid (§2.2.8.2). A triggered input clock ticks
+//! when the importer decides, and a countdown clock at `t_event + interval`
+//! after the FMU announced the interval (read with `fmi3GetIntervalDecimal`,
+//! qualifier `fmi3IntervalChanged`): both are checked only to increase, and a
+//! countdown tick is not compared with its announcement.
 
 use super::{allowed, CallError, CallResult, Instance, Interface};
-use crate::model::Model;
+use crate::model::{Interval, Model};
 use crate::slots::{Capabilities, ScheduledSlot};
 use crate::variables::{Causality, IntervalVariability, ValueType, Variable};
 
@@ -105,25 +112,35 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     }
 
     /// `fmi3GetIntervalDecimal`: the interval of each clock (constant: the
-    /// declared one; otherwise the model's), and its qualifier.
+    /// declared one; otherwise the model's), and its qualifier. Every clock is
+    /// checked before the model is asked (reading a new interval changes its
+    /// qualifier), so a refused call changes nothing.
+    ///
+    /// FMI 3.0.2 §5.2.1 lists this function in Clock Activation Mode for
+    /// tunable and changing clocks, and §5.2.2 for countdown clocks in Clock
+    /// Update Mode, which fmukit does not enter (it calls no
+    /// `fmi3ClockUpdateCallback`): so a countdown clock's interval is read here,
+    /// in Clock Activation Mode, after the activation that announced it.
     pub fn intervals(&mut self, vrs: &[u32]) -> CallResult<Vec<(f64, IntervalQualifier)>> {
         self.require("GetIntervalDecimal", allowed::GET)?;
-        let mut out = Vec::with_capacity(vrs.len());
+        let mut clocks = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let clock = self.clock(vr)?;
             let attributes =
                 clock.clock.ok_or_else(|| CallError::error("internal error: a clock without attributes"))?;
+            if attributes.interval_variability == IntervalVariability::Triggered {
+                return Err(CallError::error(format!("\"{}\" is a triggered clock: it has no interval", clock.name)));
+            }
+            clocks.push((clock, attributes));
+        }
+        let mut out = Vec::with_capacity(vrs.len());
+        for (clock, attributes) in clocks {
             let entry = match (attributes.interval_variability, attributes.interval) {
                 (IntervalVariability::Constant, Some(interval)) => (interval, IntervalQualifier::Unchanged),
-                (IntervalVariability::Triggered, _) => {
-                    return Err(CallError::error(format!(
-                        "\"{}\" is a triggered clock: it has no interval",
-                        clock.name
-                    )))
-                }
                 _ => match ScheduledSlotCall::<M, C>::interval(&mut self.model, clock)? {
-                    Some(interval) => (interval, IntervalQualifier::Changed),
-                    None => (0.0, IntervalQualifier::NotYetKnown),
+                    Interval::NotYetKnown => (0.0, IntervalQualifier::NotYetKnown),
+                    Interval::Unchanged(interval) => (checked_interval(clock, interval)?, IntervalQualifier::Unchanged),
+                    Interval::Changed(interval) => (checked_interval(clock, interval)?, IntervalQualifier::Changed),
                 },
             };
             out.push(entry);
@@ -131,10 +148,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         Ok(out)
     }
 
-    /// `fmi3GetClock`: whether each output clock ticked.
+    /// `fmi3GetClock`: whether each output clock ticked (every clock checked
+    /// before the model is asked: reading a tick resets it).
     pub fn output_clocks(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
         self.require("GetClock", allowed::GET)?;
-        let mut out = Vec::with_capacity(vrs.len());
+        let mut clocks = Vec::with_capacity(vrs.len());
         for &vr in vrs {
             let clock = self.clock(vr)?;
             if clock.causality != Causality::Output {
@@ -143,10 +161,26 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                     clock.name
                 )));
             }
-            out.push(ScheduledSlotCall::<M, C>::output_clock(&mut self.model, clock)?);
+            clocks.push(clock);
         }
-        Ok(out)
+        clocks.into_iter().map(|clock| ScheduledSlotCall::<M, C>::output_clock(&mut self.model, clock)).collect()
     }
+}
+
+/// A model's interval, checked: finite and not negative (FMI 3.0.2 §2.2.8.2:
+/// `T_interval ≥ 0` for aperiodic clocks, `> 0` for periodic ones).
+fn checked_interval<B>(clock: &Variable<B>, interval: f64) -> CallResult<f64> {
+    let periodic = clock
+        .clock
+        .is_some_and(|c| matches!(c.interval_variability, IntervalVariability::Fixed | IntervalVariability::Tunable));
+    if interval.is_finite() && (interval > 0.0 || (!periodic && interval == 0.0)) {
+        return Ok(interval);
+    }
+    Err(CallError::error(format!(
+        "the model reports the interval {interval} for \"{}\": it must be finite and {}",
+        clock.name,
+        if periodic { "> 0" } else { ">= 0" }
+    )))
 }
 
 /// `fmi3IntervalQualifier`.
@@ -164,7 +198,7 @@ impl<M: Model, C: Capabilities<M>> ScheduledSlotCall<M, C> {
     fn activate(model: &mut M, clock: &Variable<M::Binding>, time: f64) -> CallResult {
         Ok(<C::Se as ScheduledSlot<M>>::activate(model, clock, time)?)
     }
-    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> CallResult<Option<f64>> {
+    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> CallResult<Interval> {
         Ok(<C::Se as ScheduledSlot<M>>::interval(model, clock)?)
     }
     fn output_clock(model: &mut M, clock: &Variable<M::Binding>) -> CallResult<bool> {

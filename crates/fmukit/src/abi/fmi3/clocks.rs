@@ -26,9 +26,10 @@ pub unsafe fn fmi3InstantiateScheduledExecution(
     logging_on: Fmi3Boolean,
     environment: Fmi3InstanceEnvironment,
     log_message: Option<LogMessageCallback>,
-    // Not called: output clocks are read with fmi3GetClock after an
-    // activation, and partitions are computed whole within their call, so
-    // nothing is preempted inside the FMU.
+    // Not called: output clocks are read with fmi3GetClock, and a countdown
+    // clock's interval with fmi3GetIntervalDecimal, after an activation (no
+    // Clock Update Mode, FMI 3.0.2 §5.2.2); partitions are computed whole
+    // within their call, so nothing is preempted inside the FMU.
     _clock_update: UnusedCallback,
     _lock_preemption: UnusedCallback,
     _unlock_preemption: UnusedCallback,
