@@ -10,7 +10,7 @@ use std::marker::PhantomData;
 use crate::codec::{Reader, Writer};
 use crate::description::CoSimulationAttributes;
 use crate::model::{
-    CoSimulation, Derivatives, EventUpdate, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
+    CoSimulation, Derivatives, EventUpdate, Interval, Model, ModelExchange, ModelResult, ScheduledExecution, Snapshot,
 };
 use crate::variables::Variable;
 
@@ -42,6 +42,11 @@ pub trait CoSimulationSlot<M: Model>: 'static {
     fn current_time(state: &Self::State, time: f64) -> f64;
     /// FMI 3.0 Event Mode in Co-Simulation: handles what is due now.
     fn update_discrete_states(model: &mut M, state: &mut Self::State) -> ModelResult<EventUpdate>;
+    /// FMI 3.0 Reconfiguration Mode ended: structural parameters may have
+    /// changed the number of continuous states and event indicators to `sizes`.
+    fn reconfigured(_model: &mut M, _state: &mut Self::State, _sizes: crate::solver::Sizes) -> ModelResult {
+        Ok(())
+    }
     fn encode_state(state: &Self::State, w: &mut Writer);
     fn decode_state(r: &mut Reader<'_>) -> ModelResult<Self::State>;
 }
@@ -235,7 +240,7 @@ pub trait ScheduledSlot<M: Model>: 'static {
     const OFFERED: bool;
     fn partitions() -> &'static [M::Binding];
     fn activate(model: &mut M, clock: &Variable<M::Binding>, time: f64) -> ModelResult;
-    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Option<f64>>;
+    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Interval>;
     fn output_clock(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<bool>;
 }
 
@@ -247,8 +252,8 @@ impl<M: Model> ScheduledSlot<M> for Off {
     fn activate(_: &mut M, _: &Variable<M::Binding>, _: f64) -> ModelResult {
         not_offered("Scheduled Execution")
     }
-    fn interval(_: &mut M, _: &Variable<M::Binding>) -> ModelResult<Option<f64>> {
-        Ok(None)
+    fn interval(_: &mut M, _: &Variable<M::Binding>) -> ModelResult<Interval> {
+        Ok(Interval::NotYetKnown)
     }
     fn output_clock(_: &mut M, _: &Variable<M::Binding>) -> ModelResult<bool> {
         Ok(false)
@@ -263,7 +268,7 @@ impl<M: ScheduledExecution> ScheduledSlot<M> for On {
     fn activate(model: &mut M, clock: &Variable<M::Binding>, time: f64) -> ModelResult {
         model.activate_model_partition(clock, time)
     }
-    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Option<f64>> {
+    fn interval(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<Interval> {
         model.interval(clock)
     }
     fn output_clock(model: &mut M, clock: &Variable<M::Binding>) -> ModelResult<bool> {
