@@ -27,6 +27,7 @@ pub fn check<B: Copy + PartialEq>(table: &Variables<B>, interfaces: &Interfaces)
     }
     for v in table.all() {
         check_variable(table, v, interfaces).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
+        check_aliases(table, v).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
     }
     if interfaces.model_exchange && table.derivatives().count() == 0 && table.event_indicators().count() == 0 {
         // An ME model without states or events is legal (Stair), if it has time events;
@@ -150,6 +151,47 @@ fn check_variable<B: Copy + PartialEq>(
         if let Some(interval) = clock.interval {
             if !(interval.is_finite() && interval > 0.0) {
                 return Err(format!("intervalDecimal = {interval} must be finite and > 0"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// FMI 3.0 aliases (FMI 3.0.2 §2.4.7.3): a name unique among all variables
+/// and aliases, a display unit only on floats and one of the unit's, on a
+/// variable of FMI 3.0 that is no element of a run (one FMI 3.0 array of
+/// FMI 2.0 scalars: the alias would name an element). The display unit of the
+/// variable itself obeys the same rules.
+fn check_aliases<B: Copy + PartialEq>(table: &Variables<B>, v: &Variable<B>) -> Result<(), String> {
+    let display_units_of_unit = |display_unit: &str| {
+        let unit = v.unit.and_then(|name| table.info.units.iter().find(|u| u.name == name));
+        unit.is_some_and(|u| u.display_units.iter().any(|d| d.name == display_unit))
+    };
+    if let Some(display_unit) = v.display_unit.filter(|_| v.display_unit_chosen) {
+        if !display_units_of_unit(display_unit) {
+            return Err(format!("display unit \"{display_unit}\" is no display unit of its unit"));
+        }
+    }
+    if v.aliases.is_empty() {
+        return Ok(());
+    }
+    if !v.editions.has_fmi3() {
+        return Err("aliases exist in FMI 3.0 only, and the variable is of FMI 2.0 only".into());
+    }
+    if v.editions == Editions::Both && crate::arrays::parse_element_name(&v.name).is_some() {
+        return Err("an element of an FMI 3.0 array of scalars cannot have aliases".into());
+    }
+    for alias in &v.aliases {
+        let aliases_so_named = table.all().iter().flat_map(|other| &other.aliases).filter(|a| a.name == alias.name);
+        if table.by_name(alias.name).is_some() || aliases_so_named.count() > 1 {
+            return Err(format!("the alias name \"{}\" is used twice", alias.name));
+        }
+        if let Some(display_unit) = alias.display_unit {
+            if !v.value_type.is_float() || !display_units_of_unit(display_unit) {
+                return Err(format!(
+                    "alias \"{}\": display unit \"{display_unit}\" is no display unit of the variable's unit",
+                    alias.name
+                ));
             }
         }
     }
@@ -313,4 +355,98 @@ fn check_integer_range(ty: ValueType, n: i128) -> Result<(), String> {
         return Err(format!("start {n} is outside the range of {}", ty.fmi3_name()));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::variables::{BaseUnit, DisplayUnit, ModelInfo, Unit, Variables};
+    use crate::Interfaces;
+
+    static UNITS: [Unit; 1] = [Unit {
+        name: "m",
+        base: BaseUnit { m: 1, ..BaseUnit::ONE },
+        display_units: &[DisplayUnit { name: "ft", factor: 3.280839895, offset: 0.0 }],
+    }];
+
+    const BOTH: Interfaces = Interfaces {
+        fmi2: true,
+        fmi3: true,
+        co_simulation: None,
+        model_exchange: true,
+        scheduled_execution: false,
+        fmu_state: false,
+        derivatives: false,
+    };
+
+    fn checked(info: &'static ModelInfo<u8>) -> Result<(), String> {
+        super::check(&Variables::build(info)?, &BOTH)
+    }
+
+    static GOOD: ModelInfo<u8> = ModelInfo::new("Good", "", |t| {
+        let h = t.state_local("h", 1.0, 0).with_unit("m").with_display_unit(None).with_reinit();
+        h.with_alias("h_ft", "", Some("ft"));
+        t.derivative(0, "der(h)", 1);
+    })
+    .with_units(&UNITS);
+
+    static TAKEN: ModelInfo<u8> = ModelInfo::new("Taken", "", |t| {
+        t.state_local("h", 1.0, 0).with_alias("der(h)", "", None);
+        t.derivative(0, "der(h)", 1);
+    });
+
+    static TWICE: ModelInfo<u8> = ModelInfo::new("Twice", "", |t| {
+        t.state_local("h", 1.0, 0).with_alias("y", "", None);
+        t.derivative(0, "der(h)", 1).with_alias("y", "", None);
+    });
+
+    static FOREIGN_UNIT: ModelInfo<u8> = ModelInfo::new("ForeignUnit", "", |t| {
+        t.state_local("h", 1.0, 0).with_alias("h_in", "", Some("in"));
+        t.derivative(0, "der(h)", 1);
+    });
+
+    static ELEMENT: ModelInfo<u8> = ModelInfo::new("Element", "", |t| {
+        t.state_local("x[1]", 1.0, 0).with_alias("first", "", None);
+        t.derivative(0, "der(x[1])", 1);
+    });
+
+    #[test]
+    fn aliases_follow_fmi3_2_4_7_3() {
+        assert_eq!(checked(&GOOD), Ok(()));
+        let built = Variables::build(&GOOD).unwrap();
+        // The chosen "no display unit" survives the table's default (the unit's first).
+        assert_eq!(built.by_name("h").unwrap().display_unit, None);
+        assert!(checked(&TAKEN).unwrap_err().contains("alias name \"der(h)\" is used twice"));
+        assert!(checked(&TWICE).unwrap_err().contains("alias name \"y\" is used twice"));
+        assert!(checked(&FOREIGN_UNIT).unwrap_err().contains("display unit \"in\""));
+        assert!(checked(&ELEMENT).unwrap_err().contains("element of an FMI 3.0 array"));
+    }
+
+    #[test]
+    fn only_fmi3_descriptions_list_aliases() {
+        let description = crate::Description::build(&GOOD, BOTH).unwrap();
+        let fmi3 = &description.fmi3.as_ref().unwrap().xml;
+        assert!(fmi3.contains(r#"<Alias name="h_ft" description="" displayUnit="ft"/>"#), "{fmi3}");
+        let fmi2 = &description.fmi2.as_ref().unwrap().xml;
+        assert!(!fmi2.contains("h_ft"), "{fmi2}");
+        assert!(!fmi2.contains(r#"displayUnit="ft""#), "{fmi2}");
+    }
+
+    #[test]
+    fn fmi2_declares_reinit_only_with_model_exchange() {
+        // FMI 2.0.5 §2.2.7: reinit "must not be present" in a Co-Simulation-only FMU.
+        let with_exchange = crate::xml2::generate(&Variables::build(&GOOD).unwrap(), &BOTH).unwrap().xml;
+        assert!(with_exchange.contains(r#"reinit="true""#), "{with_exchange}");
+        let co_simulation = Interfaces {
+            model_exchange: false,
+            co_simulation: Some(crate::CoSimulationAttributes {
+                variable_step_size: true,
+                has_event_mode: false,
+                might_return_early: false,
+                fixed_internal_step: None,
+            }),
+            ..BOTH
+        };
+        let without = crate::xml2::generate(&Variables::build(&GOOD).unwrap(), &co_simulation).unwrap().xml;
+        assert!(!without.contains("reinit"), "{without}");
+    }
 }

@@ -114,7 +114,7 @@ pub use model::{
 };
 pub use registry::{fmu, DescriptionInfo, Fmu, FmuBuilder, Registry};
 pub use variables::{
-    Authorship, BaseUnit, Causality, ClockAttributes, DefaultExperiment, Dependencies, Dimension, DisplayUnit,
+    Alias, Authorship, BaseUnit, Causality, ClockAttributes, DefaultExperiment, Dependencies, Dimension, DisplayUnit,
     Documentation, Editions, EnumerationItem, EnumerationType, Initial, IntervalVariability, ModelInfo, Start,
     Structure, Table, Unit, ValueType, Variability, Variable, Variables,
 };

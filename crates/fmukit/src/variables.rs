@@ -260,8 +260,11 @@ pub struct Variable<B> {
     pub editions: Editions,
     /// A unit of the FMU's [`ModelInfo::units`].
     pub unit: Option<&'static str>,
-    /// A display unit of that unit (filled in by [`Variables::new`]).
+    /// A display unit of that unit: its first, filled in by [`Variables::new`],
+    /// unless [`Variable::with_display_unit`] chose one or none.
     pub display_unit: Option<&'static str>,
+    /// Whether [`Variable::with_display_unit`] chose the display unit.
+    pub display_unit_chosen: bool,
     /// Smallest legal value (inclusive), numeric types.
     pub min: Option<f64>,
     /// Largest legal value (inclusive), numeric types.
@@ -287,6 +290,8 @@ pub struct Variable<B> {
     pub clock: Option<ClockAttributes>,
     /// Whether the variable is an event indicator (FMI 3.0 `<EventIndicator>`).
     pub event_indicator: bool,
+    /// FMI 3.0 `<Alias>` elements: other names of this variable.
+    pub aliases: Vec<Alias>,
     /// `ModelStructure` entries (filled in by [`Variables::new`] from [`ModelInfo::structure`]).
     pub output_dependencies: Option<Dependencies>,
     pub derivative_dependencies: Option<Dependencies>,
@@ -303,6 +308,19 @@ impl<B> Variable<B> {
     pub fn is_derivative(&self) -> bool {
         self.derivative_of.is_some()
     }
+}
+
+/// Another name of a variable in FMI 3.0 (FMI 3.0.2 §2.4.7.3 Alias variables): the
+/// same value reference, a name unique among all variables and aliases, its
+/// own description and, for floats, its own display unit. FMI 2.0 has no such
+/// element (its aliases are variables sharing a value reference), so the
+/// FMI 2.0 description does not list it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Alias {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// A display unit of the variable's unit.
+    pub display_unit: Option<&'static str>,
 }
 
 /// Whom an unknown depends on, in `ModelStructure`.
@@ -625,7 +643,9 @@ impl<B: Copy + PartialEq> Variables<B> {
         let mut list = table.list;
         let structures: Vec<Structure> = list.iter().map(|v| (info.structure)(&list, v)).collect();
         for (v, s) in list.iter_mut().zip(structures) {
-            v.display_unit = v.unit.and_then(|unit| display_unit_of(info.units, unit));
+            if !v.display_unit_chosen {
+                v.display_unit = v.unit.and_then(|unit| display_unit_of(info.units, unit));
+            }
             v.output_dependencies = s.output;
             v.derivative_dependencies = s.derivative;
             v.initial_dependencies = s.initial;
@@ -784,6 +804,7 @@ impl<B: Copy + PartialEq> Table<B> {
             editions: Editions::Both,
             unit: None,
             display_unit: None,
+            display_unit_chosen: false,
             min: None,
             max: None,
             nominal: None,
@@ -797,6 +818,7 @@ impl<B: Copy + PartialEq> Table<B> {
             clocks: Vec::new(),
             clock: None,
             event_indicator: false,
+            aliases: Vec::new(),
             output_dependencies: None,
             derivative_dependencies: None,
             initial_dependencies: None,
@@ -954,6 +976,25 @@ impl<B: Copy + PartialEq> Table<B> {
 impl<B> Variable<B> {
     pub fn with_unit(&mut self, unit: &'static str) -> &mut Self {
         self.unit = Some(unit);
+        self
+    }
+
+    /// The display unit (a display unit of the variable's unit), or none: the
+    /// variable is displayed in its unit (default: the unit's first display unit).
+    pub fn with_display_unit(&mut self, display_unit: Option<&'static str>) -> &mut Self {
+        self.display_unit = display_unit;
+        self.display_unit_chosen = true;
+        self
+    }
+
+    /// FMI 3.0: another name of this variable ([`Alias`]).
+    pub fn with_alias(
+        &mut self,
+        name: &'static str,
+        description: &'static str,
+        display_unit: Option<&'static str>,
+    ) -> &mut Self {
+        self.aliases.push(Alias { name, description, display_unit });
         self
     }
 

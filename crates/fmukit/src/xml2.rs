@@ -93,7 +93,7 @@ fn render<B: Copy + PartialEq>(table: &Variables<B>, interfaces: &Interfaces, gu
             if let Some(e) = info.default_experiment {
                 write_default_experiment(w, e)?;
             }
-            write_model_variables(w, &list)?;
+            write_model_variables(w, &list, interfaces.model_exchange)?;
             write_model_structure(w, &list)
         })?;
     let mut xml = String::from_utf8(w.into_inner()).map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
@@ -249,13 +249,17 @@ pub(crate) fn plain_number(x: f64) -> String {
     }
 }
 
-fn write_model_variables<B: Copy + PartialEq>(w: &mut XmlWriter, list: &Fmi2List<'_, B>) -> io::Result<()> {
+fn write_model_variables<B: Copy + PartialEq>(
+    w: &mut XmlWriter,
+    list: &Fmi2List<'_, B>,
+    model_exchange: bool,
+) -> io::Result<()> {
     w.create_element("ModelVariables").write_inner_content(|w| {
         for (position, v) in list.variables.iter().enumerate() {
             // ModelStructure refers to variables by this 1-based index.
             let comment = format!(" index {} ", position + 1);
             w.write_event(Event::Comment(BytesText::from_escaped(comment)))?;
-            write_scalar_variable(w, list, v)?;
+            write_scalar_variable(w, list, v, model_exchange)?;
         }
         Ok(())
     })?;
@@ -266,6 +270,7 @@ fn write_scalar_variable<B: Copy + PartialEq>(
     w: &mut XmlWriter,
     list: &Fmi2List<'_, B>,
     v: &Variable<B>,
+    model_exchange: bool,
 ) -> io::Result<()> {
     let mut element = w
         .create_element("ScalarVariable")
@@ -305,6 +310,10 @@ fn write_scalar_variable<B: Copy + PartialEq>(
         if let Some(state) = v.derivative_of {
             let index = list.index_of(state).unwrap_or(0);
             attributes.push(("derivative", index.to_string()));
+        }
+        // FMI 2.0.5 §2.2.7: `reinit` only where the FMU offers Model Exchange.
+        if v.reinit && model_exchange {
+            attributes.push(("reinit", "true".to_string()));
         }
         w.create_element(tag)
             .with_attributes(attributes.iter().map(|(key, value)| (*key, value.as_str())))

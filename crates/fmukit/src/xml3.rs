@@ -318,7 +318,9 @@ fn write_variable<B: Copy + PartialEq>(
         }
     }
     let element = w.create_element(tag).with_attributes(attributes.iter().map(|(key, value)| (*key, value.as_str())));
-    let has_children = v.is_array() || (child_starts && !starts.is_empty());
+    // A run's elements have no aliases (the checks refuse them): only a scalar's or an array's own.
+    let aliases = if v.is_run() { &[][..] } else { &head.aliases[..] };
+    let has_children = v.is_array() || (child_starts && !starts.is_empty()) || !aliases.is_empty();
     if has_children {
         element.write_inner_content(|w| {
             for extent in &v.dimensions {
@@ -336,6 +338,17 @@ fn write_variable<B: Copy + PartialEq>(
                 for start in &starts {
                     w.create_element("Start").with_attribute(("value", start_value(*start).as_str())).write_empty()?;
                 }
+            }
+            // After <Dimension> and <Start>, as the schema orders them (fmi3Variable.xsd).
+            for alias in aliases {
+                let mut element = w
+                    .create_element("Alias")
+                    .with_attribute(("name", alias.name))
+                    .with_attribute(("description", alias.description));
+                if let Some(display_unit) = alias.display_unit {
+                    element = element.with_attribute(("displayUnit", display_unit));
+                }
+                element.write_empty()?;
             }
             Ok(())
         })?;
