@@ -59,6 +59,8 @@ pub trait AnyInstance: Send {
     fn require_interface(&self, function: &str, interface: Interface) -> CallResult;
     /// The model time.
     fn time(&self) -> f64;
+    /// Whether the last step ended because the model asked to end the simulation.
+    fn simulation_ended(&self) -> bool;
 
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult;
     fn enter_initialization_mode(&mut self) -> CallResult;
@@ -221,6 +223,9 @@ impl<M: Model, C: Capabilities<M>> AnyInstance for Instance<M, C> {
     }
     fn time(&self) -> f64 {
         Instance::time(self)
+    }
+    fn simulation_ended(&self) -> bool {
+        Instance::simulation_ended(self)
     }
 
     fn setup_experiment(&mut self, start_time: f64, stop_time: Option<f64>) -> CallResult {

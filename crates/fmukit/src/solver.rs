@@ -18,6 +18,14 @@
 //!    `eventHandlingNeeded` and the importer updates the discrete states in
 //!    Event Mode; with early return allowed, the step stops there.
 //!
+//! The model's request to end the simulation (`terminateSimulation` of an
+//! event update, the solver's or the importer's in Event Mode) ends the
+//! communication step after the internal step that handled it, and it stays
+//! until an event update says otherwise: a step after it takes one internal
+//! step and reports it again — as the Reference FMUs do, whose flag is the
+//! instance's (an importer such as fmpy in event mode steps on after
+//! `fmi3UpdateDiscreteStates` asked to end; the next step ends it).
+//!
 //! A communication step takes internal steps while the next one ends no later
 //! than the communication point (within 1e-5, absolute or relative, the
 //! Reference FMUs' tolerance), so a communication step that is not a
@@ -49,6 +57,8 @@ pub struct SolverState {
     pub step: f64,
     /// The event indicators after the last internal step.
     pub indicators: Vec<f64>,
+    /// The last event update asked to end the simulation.
+    pub terminated: bool,
     /// Continuous states and derivatives (scratch, sized at the start).
     pub(crate) x: Vec<f64>,
     pub(crate) dx: Vec<f64>,
@@ -86,6 +96,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         state.step = sizes.step;
         state.steps = 0;
         state.next_communication_point = start_time;
+        state.terminated = false;
         state.x = vec![0.0; sizes.states];
         state.dx = vec![0.0; sizes.states];
         state.indicators = vec![0.0; sizes.indicators];
@@ -109,7 +120,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         let fmi3 = options.edition == Edition::Fmi3;
         let next_communication_point = current + h;
         let mut event_pending = false;
-        let mut terminate = false;
+        let mut terminate = state.terminated;
         let mut reached;
         loop {
             let next_step_time = state.time() + state.step;
@@ -118,7 +129,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
                 break;
             }
             if event_pending {
-                terminate |= model.update_discrete_states()?.terminate_simulation;
+                terminate = model.update_discrete_states()?.terminate_simulation;
                 event_pending = false;
             }
             let event = euler_step(model, state)?;
@@ -126,7 +137,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
                 if fmi3 && options.event_mode_used {
                     event_pending = true;
                 } else {
-                    terminate |= model.update_discrete_states()?.terminate_simulation;
+                    terminate = model.update_discrete_states()?.terminate_simulation;
                     if fmi3 {
                         model.event_indicators(&mut state.indicators)?;
                     }
@@ -140,6 +151,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
             }
         }
         state.next_communication_point = if reached { next_communication_point } else { state.time() };
+        state.terminated = terminate;
         Ok(Stepped {
             early_return: options.early_return_allowed && !reached,
             event_handling_needed: event_pending,
@@ -152,8 +164,10 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         state.next_communication_point
     }
 
-    fn update_discrete_states(model: &mut M, _: &mut SolverState) -> ModelResult<EventUpdate> {
-        model.update_discrete_states()
+    fn update_discrete_states(model: &mut M, state: &mut SolverState) -> ModelResult<EventUpdate> {
+        let update = model.update_discrete_states()?;
+        state.terminated = update.terminate_simulation;
+        Ok(update)
     }
 
     fn encode_state(state: &SolverState, w: &mut Writer) {
@@ -164,6 +178,7 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         w.u32(state.indicators.len() as u32);
         w.f64s(&state.indicators);
         w.u32(state.x.len() as u32);
+        w.bool(state.terminated);
     }
 
     fn decode_state(r: &mut Reader<'_>) -> ModelResult<SolverState> {
@@ -183,12 +198,14 @@ impl<M: ModelExchange> CoSimulationSlot<M> for Solver {
         if states > 1 << 20 {
             return Err(format!("serialized state has {states} continuous states"));
         }
+        let terminated = r.bool("whether the model asked to end the simulation")?;
         Ok(SolverState {
             step,
             start_time,
             steps,
             next_communication_point,
             indicators,
+            terminated,
             x: vec![0.0; states],
             dx: vec![0.0; states],
             z: vec![0.0; n],

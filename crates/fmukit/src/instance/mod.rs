@@ -227,6 +227,9 @@ pub struct Instance<M: Model, C: Capabilities<M>> {
     pub(crate) returned_binaries: Vec<Vec<u8>>,
     /// Scheduled Execution: the last activation of each clock.
     pub(crate) activations: Vec<scheduled::Activation>,
+    /// The last step ended because the model asked to end the simulation
+    /// (FMI 2.0 `fmi2GetBooleanStatus(fmi2Terminated)` after `fmi2Discard`).
+    pub(crate) simulation_ended: bool,
 }
 
 impl<M: Model, C: Capabilities<M>> Instance<M, C> {
@@ -259,6 +262,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             returned_strings: Vec::new(),
             returned_binaries: Vec::new(),
             activations: Vec::new(),
+            simulation_ended: false,
         })
     }
 
@@ -409,6 +413,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.time = 0.0;
         self.solver = Default::default();
         self.activations.clear();
+        self.simulation_ended = false;
         self.logger.log(Status::Ok, || "reset to the start values".into());
         Ok(())
     }
@@ -417,6 +422,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     #[inline]
     pub fn time(&self) -> f64 {
         self.time
+    }
+
+    /// Whether the last step ended because the model asked to end the simulation.
+    pub fn simulation_ended(&self) -> bool {
+        self.simulation_ended
     }
 
     /// FMI 3.0 `fmi3EnterConfigurationMode`: from Instantiated into

@@ -86,6 +86,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.time = saved.time;
         self.solver = saved.solver.clone();
         self.activations = saved.activations.clone();
+        // What the last step reported belongs to that step, not to the restored state.
+        self.simulation_ended = false;
         Ok(())
     }
 

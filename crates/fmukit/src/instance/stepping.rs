@@ -58,6 +58,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
         self.time = stepped.time;
+        self.simulation_ended = stepped.terminate_simulation;
         if stepped.terminate_simulation {
             return Err(CallError {
                 status: crate::Status::Discard,
@@ -79,6 +80,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         };
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
         self.time = stepped.time;
+        self.simulation_ended = stepped.terminate_simulation;
         Ok(StepOutcome {
             early_return: stepped.early_return,
             event_handling_needed: stepped.event_handling_needed,

@@ -528,8 +528,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: Fmi2Component, kind: c_int, val
             if kind != FMI2_TERMINATED {
                 return Err(no_status("fmi2GetBooleanStatus", kind));
             }
-            // The FMU never asks the master to end the simulation.
-            *value = FMI2_FALSE;
+            // FMI 2.0.5 §4.2.3: true when the last fmi2DoStep returned fmi2Discard
+            // because the model asked to end the simulation.
+            *value = if i.simulation_ended() { FMI2_TRUE } else { FMI2_FALSE };
             Ok(())
         })
     }
