@@ -665,9 +665,8 @@ def main():
 
         if interface == "me_euler" and edition == "3.0" and model in NO_CONTINUOUS_STATES:
             try:
-                run_fmpy_case(fmu_path, md, interface, solver, interval, start_values,
-                              input_signals)
-                sys.exit(f"{case_id}: expected fmpy's Euler to fail, but it ran; add the case")
+                variables, rows = run_fmpy_case(fmu_path, md, interface, solver, interval,
+                                                start_values, input_signals)
             except FMICallException as error:
                 skipped.append({"id": case_id, "model": model, "edition": edition,
                                 "variant": variant, "interface": fmi_type, "solver": solver,
@@ -676,6 +675,14 @@ def main():
                                           "answers with fmi3Error",
                                 "error": str(error)})
                 print(f"  skipped: {error}", flush=True)
+                continue
+            if args.only is None:
+                sys.exit(f"{case_id}: expected fmpy's Euler to fail, but it ran; add the case")
+            # An FMU that answers the call (FMI 3.0 allows nContinuousStates = 0, as the
+            # ports do): its result, which no Reference FMU result matches, for the test
+            # to compare with the FMI 2.0 twin.
+            write_csv(out / file_name, csv_columns(variables), rows)
+            print(f"  ran, unlike the Reference FMU: {file_name}", flush=True)
             continue
 
         structural = {}

@@ -22,6 +22,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "reference" / "data"
 CASES = json.loads((DATA / "cases.json").read_text())["cases"]
+# Cases the Reference FMUs refused (fmi3GetContinuousStates with nx = 0 in fmpy's Euler).
+NOT_GENERATED = json.loads((DATA / "cases.json").read_text())["not_generated"]
 
 # "<Model>/<case>": why the port's arithmetic differs from the Reference FMU's.
 TOLERANT = {}
@@ -77,3 +79,30 @@ def test_port_equals_the_reference_fmu(case, port_results):
                 assert a == b
                 continue
             assert abs(x - y) <= 1e-12 * max(abs(x), abs(y), 1e-300), f"{case['id']}: {a} vs {b}"
+
+
+def twin_columns(text, names):
+    """The rows of a CSV text restricted to the columns `names`, in that order."""
+    lines = text.splitlines()
+    header = [field.strip('"') for field in lines[0].split(",")]
+    keep = [header.index(name) for name in names]
+    return [[fields[k] for k in keep] for fields in (line.split(",") for line in lines[1:])]
+
+
+@pytest.mark.parametrize("case", NOT_GENERATED, ids=[c["id"] for c in NOT_GENERATED])
+def test_port_runs_what_the_reference_fmu_refused_as_its_fmi2_twin(case, port_results):
+    """FMI 3.0 allows fmi3GetContinuousStates with nContinuousStates = 0, which the
+    Reference FMUs without continuous states refuse; a port that answers it must give
+    what the FMI 2.0 Reference FMU gave in the same case, on the columns both share."""
+    if not ported(case["model"]):
+        pytest.skip(f"{case['model']} is not ported")
+    ours = port_results / f"{case['id']}.csv"
+    if not ours.exists():
+        pytest.skip(f"{case['id']}: the port refuses it too")
+    twin = DATA / f"{case['id'].replace('/fmi3_', '/fmi2_')}.csv"
+    ours_text, twin_text = ours.read_text(), twin.read_text()
+    ours_header = [field.strip('"') for field in ours_text.splitlines()[0].split(",")]
+    twin_header = [field.strip('"') for field in twin_text.splitlines()[0].split(",")]
+    shared = [name for name in ours_header if name in twin_header]
+    assert "time" in shared and len(shared) > 1
+    assert twin_columns(ours_text, shared) == twin_columns(twin_text, shared), f"{case['id']} differs from {twin.name}"
