@@ -431,6 +431,20 @@ mod tests {
         assert!(!fmi2.contains(r#"displayUnit="ft""#), "{fmi2}");
     }
 
+    static NO_STEP: ModelInfo<u8> = ModelInfo::new("NoStep", "", |t| {
+        t.state_local("h", 1.0, 0);
+        t.derivative(0, "der(h)", 1);
+    })
+    .with_default_start_and_stop(0.0, 1.0);
+
+    #[test]
+    fn a_default_experiment_may_omit_its_step_size() {
+        let description = crate::Description::build(&NO_STEP, BOTH).unwrap();
+        for xml in [&description.fmi2.as_ref().unwrap().xml, &description.fmi3.as_ref().unwrap().xml] {
+            assert!(xml.contains(r#"<DefaultExperiment startTime="0" stopTime="1"/>"#), "{xml}");
+        }
+    }
+
     #[test]
     fn fmi2_declares_reinit_only_with_model_exchange() {
         // FMI 2.0.5 §2.2.7: reinit "must not be present" in a Co-Simulation-only FMU.

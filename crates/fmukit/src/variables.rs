@@ -416,7 +416,9 @@ pub fn log_categories() -> &'static [(&'static str, &'static str)] {
 pub struct DefaultExperiment {
     pub start_time: f64,
     pub stop_time: f64,
-    pub step_size: f64,
+    /// `stepSize`, optional in both editions (FMI 2.0.5 §2.2.5, FMI 3.0.2 §2.4.6):
+    /// without it an importer chooses its own output interval.
+    pub step_size: Option<f64>,
 }
 
 /// The attributes of `fmiModelDescription` that say who made the FMU.
@@ -495,7 +497,13 @@ impl<B: 'static> ModelInfo<B> {
     }
 
     pub const fn with_default_experiment(mut self, start_time: f64, stop_time: f64, step_size: f64) -> Self {
-        self.default_experiment = Some(DefaultExperiment { start_time, stop_time, step_size });
+        self.default_experiment = Some(DefaultExperiment { start_time, stop_time, step_size: Some(step_size) });
+        self
+    }
+
+    /// A `DefaultExperiment` without `stepSize`.
+    pub const fn with_default_start_and_stop(mut self, start_time: f64, stop_time: f64) -> Self {
+        self.default_experiment = Some(DefaultExperiment { start_time, stop_time, step_size: None });
         self
     }
 

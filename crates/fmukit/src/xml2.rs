@@ -233,10 +233,15 @@ fn write_log_categories(w: &mut XmlWriter) -> io::Result<()> {
 }
 
 pub(crate) fn write_default_experiment(w: &mut XmlWriter, e: crate::variables::DefaultExperiment) -> io::Result<()> {
-    let [start, stop, step] = [e.start_time, e.stop_time, e.step_size].map(plain_number);
-    w.create_element("DefaultExperiment")
-        .with_attributes([("startTime", start.as_str()), ("stopTime", stop.as_str()), ("stepSize", step.as_str())])
-        .write_empty()?;
+    let [start, stop] = [e.start_time, e.stop_time].map(plain_number);
+    let mut element = w
+        .create_element("DefaultExperiment")
+        .with_attributes([("startTime", start.as_str()), ("stopTime", stop.as_str())]);
+    let step = e.step_size.map(plain_number);
+    if let Some(step) = &step {
+        element = element.with_attribute(("stepSize", step.as_str()));
+    }
+    element.write_empty()?;
     Ok(())
 }
 
