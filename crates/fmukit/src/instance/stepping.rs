@@ -56,7 +56,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.check_step(current, h)?;
         let options =
             StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
-        let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
+        // Where the FMU's step begins: its own time (the model's own stepping), or
+        // where the last communication step ended (fmukit's solver, whose internal
+        // steps may be longer than a communication step and not reach it).
+        let now = C::Cs::current_time(&self.solver, self.time);
+        let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
         self.simulation_ended = stepped.terminate_simulation;
         if stepped.terminate_simulation {
@@ -78,7 +82,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             event_mode_used: self.options.event_mode_used,
             edition: self.options.edition,
         };
-        let stepped = C::Cs::step(&mut self.model, &mut self.solver, self.time, h, options)?;
+        // Where the FMU's step begins: its own time (the model's own stepping), or
+        // where the last communication step ended (fmukit's solver, whose internal
+        // steps may be longer than a communication step and not reach it).
+        let now = C::Cs::current_time(&self.solver, self.time);
+        let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
         self.simulation_ended = stepped.terminate_simulation;
         Ok(StepOutcome {
