@@ -89,14 +89,28 @@ def twin_columns(text, names):
     return [[fields[k] for k in keep] for fields in (line.split(",") for line in lines[1:])]
 
 
+@pytest.fixture(scope="module")
+def refused_results(tmp_path_factory):
+    """The cases the Reference FMUs refused, on the ports, by the reference script."""
+    out = tmp_path_factory.mktemp("refused-results")
+    ids = [c["id"] for c in NOT_GENERATED if ported(c["model"])]
+    if ids:
+        subprocess.run(
+            [sys.executable, str(DATA / "make_reference_data.py"), "--fmus", str(fmus_folder()), "--out", str(out),
+             "--only", *ids],
+            check=True, capture_output=True, text=True,
+        )
+    return out
+
+
 @pytest.mark.parametrize("case", NOT_GENERATED, ids=[c["id"] for c in NOT_GENERATED])
-def test_port_runs_what_the_reference_fmu_refused_as_its_fmi2_twin(case, port_results):
+def test_port_runs_what_the_reference_fmu_refused_as_its_fmi2_twin(case, refused_results):
     """FMI 3.0 allows fmi3GetContinuousStates with nContinuousStates = 0, which the
     Reference FMUs without continuous states refuse; a port that answers it must give
     what the FMI 2.0 Reference FMU gave in the same case, on the columns both share."""
     if not ported(case["model"]):
         pytest.skip(f"{case['model']} is not ported")
-    ours = port_results / f"{case['id']}.csv"
+    ours = refused_results / f"{case['id']}.csv"
     if not ours.exists():
         pytest.skip(f"{case['id']}: the port refuses it too")
     twin = DATA / f"{case['id'].replace('/fmi3_', '/fmi2_')}.csv"
