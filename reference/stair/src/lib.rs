@@ -4,8 +4,8 @@
 //! (`nextEventTime`). No continuous states, no state events.
 //!
 //! Model Exchange, Co-Simulation by fmukit's solver (steps of 0.2 s; a time
-//! event is due when a step reaches it, FMI 3.0.2 §4.1 and [`fmukit::solver`]),
-//! FMU states. As in the Reference FMU v0.0.39:
+//! event is due at the first step that reaches it, [`fmukit::solver`]), FMU
+//! states. As in the Reference FMU v0.0.39:
 //! - the model **ends the run itself** when `counter` reaches 10 (at t = 9):
 //!   the event update reports `terminateSimulation`, so fmpy stops there,
 //!   before the stop time of 10 s (`fmi2DoStep` returns `fmi2Discard` and
