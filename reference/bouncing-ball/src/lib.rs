@@ -20,6 +20,16 @@
 //! steps, [`fmukit::solver`]), FMU states. As in the Reference FMU, the event
 //! update sets the parameter `g` to 0 when the ball comes to rest: reading
 //! `g` afterwards shows 0, and only a reset brings back its start value.
+//!
+//! Where this port differs from v0.0.39 (no reference case exercises it):
+//! values are set only when FMI allows it (FMI 2.0.5 §2.2.7, FMI 3.0.2
+//! §2.4.7.4: `h`, `v`, `g` before the end of initialization, the tunable `e`
+//! also in Event Mode and between steps; upstream also takes `h` and `v` in
+//! Continuous-Time and Event Mode, and `g` at any time in Co-Simulation); no
+//! intermediate update (fmukit has none: `providesIntermediateUpdate` is
+//! false); the units are the variables' own (no `Position`, `Velocity`,
+//! `Acceleration` types), and the FMI 2.0 unit `m` lists the display unit
+//! `ft` too (one unit table serves both editions).
 use fmukit::prelude::*;
 use fmukit::{BaseUnit, DisplayUnit};
 

@@ -21,7 +21,10 @@
 //! their own states (every pair it does not list is 0 there), and it also
 //! answers `∂der(x1)/∂mu` in Initialization Mode, which fmukit does not offer
 //! (its knowns are inputs and continuous states, FMI 2.0.5 §2.1.9 Getting
-//! Partial Derivatives).
+//! Partial Derivatives). Its FMI 3.0 Co-Simulation also has an event mode
+//! (`hasEventMode`, fmukit's solver offers it to every model; upstream refuses
+//! `eventModeUsed`), and `mu` can be set only before initialization ends, as
+//! its variability `fixed` says (upstream takes it at any time in Co-Simulation).
 use fmukit::prelude::*;
 use fmukit::variables::default_structure;
 
