@@ -433,6 +433,9 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
         name: info.model_identifier().to_string(),
         fmi2,
         fmi3,
-        experiment: info.default_experiment().map(|e| (e.start_time, e.stop_time, e.step_size)),
+        // Without a stepSize (optional, FMI 3.0.2 §2.4.6), a hundredth of the experiment.
+        experiment: info
+            .default_experiment()
+            .map(|e| (e.start_time, e.stop_time, e.step_size.unwrap_or((e.stop_time - e.start_time) / 100.0))),
     }
 }

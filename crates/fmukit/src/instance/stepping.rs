@@ -56,11 +56,13 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.check_step(current, h)?;
         let options =
             StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
-        // From where the last step ended (not the time of the last internal step,
-        // which a step that is no multiple of the internal step leaves behind it).
+        // Where the FMU's step begins: its own time (the model's own stepping), or
+        // where the last communication step ended (fmukit's solver, whose internal
+        // steps may be longer than a communication step and not reach it).
         let now = C::Cs::current_time(&self.solver, self.time);
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
+        self.simulation_ended = stepped.terminate_simulation;
         if stepped.terminate_simulation {
             return Err(CallError {
                 status: crate::Status::Discard,
@@ -80,11 +82,13 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             event_mode_used: self.options.event_mode_used,
             edition: self.options.edition,
         };
-        // From where the last step ended (not the time of the last internal step,
-        // which a step that is no multiple of the internal step leaves behind it).
+        // Where the FMU's step begins: its own time (the model's own stepping), or
+        // where the last communication step ended (fmukit's solver, whose internal
+        // steps may be longer than a communication step and not reach it).
         let now = C::Cs::current_time(&self.solver, self.time);
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
+        self.simulation_ended = stepped.terminate_simulation;
         Ok(StepOutcome {
             early_return: stepped.early_return,
             event_handling_needed: stepped.event_handling_needed,
