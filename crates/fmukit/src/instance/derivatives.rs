@@ -6,11 +6,44 @@
 //! Exchange, state derivatives) and the knowns inputs (and, in Model
 //! Exchange, continuous states), all of a float type. The model gives each
 //! entry of the Jacobian; fmukit multiplies by the seed.
+//!
+//! FMI 3.0 Initialization Mode has its own lists (§2.2.12, §2.4.8 "Knowns in
+//! InitializationMode"): the unknowns are the `InitialUnknown`s of a
+//! floating-point type (outputs, state derivatives, calculated parameters),
+//! the knowns the inputs, the variables with `initial = exact` (parameters,
+//! initial states) and the independent variable. An entry is served when it
+//! is exact: zero where the unknown's `dependencies` do not list the known
+//! (§2.4.8: "identically zero"), the model's entry for an output or state
+//! derivative by an input (as at the start of the run); any other (an initial
+//! value or a calculated parameter by a parameter or the start time) is
+//! refused with a message: a model's entries are its equations' partial
+//! derivatives, not derivatives of what it computes at initialization.
 
-use super::{allowed, CallError, CallResult, ElementRef, Instance, Interface};
+use super::{allowed, CallError, CallResult, ElementRef, Instance, Interface, Phase};
 use crate::model::Model;
 use crate::slots::{Capabilities, DerivativesSlot};
-use crate::variables::{Causality, Variable};
+use crate::variables::{Causality, Dependencies, Initial, Variable};
+use crate::Edition;
+
+/// Which lists of unknowns and knowns a derivative call uses (FMI 3.0 §2.2.12).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Rule {
+    /// Outputs by inputs (Co-Simulation; FMI 2.0 Initialization Mode keeps these lists).
+    CoSimulation,
+    /// Outputs and state derivatives by inputs and continuous states.
+    ModelExchange,
+    /// FMI 3.0 Initialization Mode: `InitialUnknown`s by inputs, exact
+    /// variables and the independent variable.
+    Initialization,
+}
+
+/// Whether `unknown`'s `InitialUnknown` entry lists `known` (no list: every known).
+fn declared_dependency<B>(unknown: &Variable<B>, known: &Variable<B>) -> bool {
+    match &unknown.initial_dependencies {
+        Some(Dependencies::Only(list)) => list.contains(&known.value_reference),
+        Some(Dependencies::All) | None => true,
+    }
+}
 
 /// Whose derivative by whom: the checked elements of one call.
 type Jacobian<B> = (Vec<ElementRef<B>>, Vec<ElementRef<B>>);
@@ -25,11 +58,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         dv_unknown: &mut [f64],
     ) -> CallResult {
         let (unknown_vars, known_vars) = self.jacobian("GetDirectionalDerivative", unknowns, knowns, dv_known)?;
-        let exchange = self.options.interface == Interface::ModelExchange;
+        let rule = self.rule();
         for (out, &unknown) in dv_unknown.iter_mut().zip(&unknown_vars) {
             let mut sum = 0.0;
             for (&known, seed) in known_vars.iter().zip(dv_known) {
-                sum += C::Dd::partial(&mut self.model, unknown, known, exchange)? * seed;
+                sum += self.entry(rule, unknown, known)? * seed;
             }
             *out = sum;
         }
@@ -46,15 +79,37 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         sensitivity: &mut [f64],
     ) -> CallResult {
         let (unknown_vars, known_vars) = self.jacobian("GetAdjointDerivative", unknowns, knowns, seed)?;
-        let exchange = self.options.interface == Interface::ModelExchange;
+        let rule = self.rule();
         for (out, &known) in sensitivity.iter_mut().zip(&known_vars) {
             let mut sum = 0.0;
             for (&unknown, s) in unknown_vars.iter().zip(seed) {
-                sum += C::Dd::partial(&mut self.model, unknown, known, exchange)? * s;
+                sum += self.entry(rule, unknown, known)? * s;
             }
             *out = sum;
         }
         Ok(())
+    }
+
+    /// Which lists of unknowns and knowns apply now.
+    fn rule(&self) -> Rule {
+        match (self.options.edition, self.phase, self.options.interface) {
+            (Edition::Fmi3, Phase::InitializationMode, _) => Rule::Initialization,
+            (_, _, Interface::ModelExchange) => Rule::ModelExchange,
+            _ => Rule::CoSimulation,
+        }
+    }
+
+    /// One entry `∂unknown/∂known` under `rule` (the pairs `jacobian` accepted).
+    #[inline]
+    fn entry(&mut self, rule: Rule, unknown: ElementRef<M::Binding>, known: ElementRef<M::Binding>) -> CallResult<f64> {
+        Ok(match rule {
+            Rule::CoSimulation => C::Dd::partial(&mut self.model, unknown, known, false)?,
+            Rule::ModelExchange => C::Dd::partial(&mut self.model, unknown, known, true)?,
+            Rule::Initialization if !declared_dependency(unknown.0, known.0) => 0.0,
+            // An output or a state derivative by an input: the equations of the
+            // start of the run (the Model Exchange entries know the derivatives).
+            Rule::Initialization => C::Dd::partial(&mut self.model, unknown, known, true)?,
+        })
     }
 
     /// Checks the state, the causalities and the seeds of a derivative call.
@@ -72,6 +127,9 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                 self.options.edition.function(function),
                 if self.options.edition == crate::Edition::Fmi3 { "s" } else { "" }
             )));
+        }
+        if self.rule() == Rule::Initialization {
+            return initialization_jacobian(unknowns, knowns, seed);
         }
         let table = &self.description.variables;
         let exchange = self.options.interface == Interface::ModelExchange;
@@ -132,4 +190,55 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             })
             .collect()
     }
+}
+
+/// FMI 3.0 Initialization Mode (§2.2.12, §2.4.8): every unknown a
+/// floating-point `InitialUnknown`, every known an input, an exact variable
+/// or the independent variable, and every entry one that can be given exactly
+/// (see the module documentation); the call is refused otherwise.
+fn initialization_jacobian<B>(
+    unknowns: &[ElementRef<B>],
+    knowns: &[ElementRef<B>],
+    seed: &[f64],
+) -> CallResult<Jacobian<B>> {
+    for &(v, _) in unknowns {
+        if !v.value_type.is_float() || v.initial_dependencies.is_none() {
+            return Err(CallError::error(format!(
+                "{} (value reference {}) cannot be an unknown: in Initialization Mode the unknowns are the \
+                 InitialUnknowns of a floating-point type (FMI 3.0 §2.2.12)",
+                v.name, v.value_reference
+            )));
+        }
+    }
+    for &(v, _) in knowns {
+        let legal =
+            matches!(v.causality, Causality::Input | Causality::Independent) || v.initial == Some(Initial::Exact);
+        if !v.value_type.is_float() || !legal {
+            return Err(CallError::error(format!(
+                "{} (value reference {}) cannot be a known: in Initialization Mode the knowns are inputs, variables \
+                 with initial = exact and the independent variable (FMI 3.0 §2.4.8)",
+                v.name, v.value_reference
+            )));
+        }
+    }
+    for &(unknown, _) in unknowns {
+        for &(known, _) in knowns {
+            let by_input = known.causality == Causality::Input;
+            let modelled = unknown.causality == Causality::Output || unknown.derivative_of.is_some();
+            if declared_dependency(unknown, known) && !(by_input && modelled) {
+                return Err(CallError::error(format!(
+                    "the derivative of {} by {} in Initialization Mode is not provided: it is a derivative of what \
+                     the model computes at initialization (its design, its initial values) by {}, not an entry of \
+                     its equations",
+                    unknown.name,
+                    known.name,
+                    if known.causality == Causality::Independent { "the start time" } else { "a parameter" }
+                )));
+            }
+        }
+    }
+    if let Some(bad) = seed.iter().find(|v| !v.is_finite()) {
+        return Err(CallError::error(format!("the seed holds {bad}: seeds must be finite")));
+    }
+    Ok((unknowns.to_vec(), knowns.to_vec()))
 }
