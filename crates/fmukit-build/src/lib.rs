@@ -13,6 +13,12 @@
 //! cargo fmukit bundle --platforms all    # with linux64, win64 and darwin64 binaries
 //! ```
 //!
+//! The model crate's `[lib]` must be `crate-type = ["cdylib", "rlib"]`: the
+//! command links it into a small bundler program to read its descriptions.
+//! What each platform needs installed (rustup targets, Zig and
+//! `cargo-zigbuild`, mingw-w64) is in [`cross`]; a missing tool is named with
+//! the command that installs it.
+//!
 //! The `modelDescription.xml` of each edition and its identity are
 //! [`fmukit`]'s (the runtime checks the identity an importer passes against
 //! it, so both come from the same code); this crate packs them.

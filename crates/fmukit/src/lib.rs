@@ -25,6 +25,14 @@
 //! Packaging into `.fmu` archives for every platform is `fmukit-build`'s;
 //! the conformance harness your tests run on your FMUs is `fmukit-conformance`'s.
 //!
+//! Not offered: FMI 1.0; intermediate update (`providesIntermediateUpdate` is
+//! false); output derivatives and input interpolation; the clock-update and
+//! preemption callbacks of Scheduled Execution, clock shifts and fractional
+//! intervals, clocks in Model Exchange and Co-Simulation; step events. The
+//! guide *Export your own model* (`docs/EXPORTER.md` in fmukit's repository)
+//! goes through the table, events, clocks, FMU states, derivatives, packaging
+//! and conformance with the Reference FMUs' models written on fmukit.
+//!
 //! ## A model in a page
 //!
 //! The Dahlquist test equation `der(x) = -k x`, with Model Exchange,
