@@ -40,6 +40,19 @@ pub trait StagedModel: Sized + Clone + Send + 'static {
     fn load(parameters: &Self::Parameters, inputs: &Self::Inputs, variable: &Variable) -> ModelResult<Value<'static>>;
     /// Builds the running model at `start_time`, at rest.
     fn start(parameters: &Self::Parameters, inputs: &Self::Inputs, start_time: f64) -> ModelResult<Self>;
+    /// As [`StagedModel::start`], where `previous` is the model this instance
+    /// ran before (it was reset, restarted or its parameters changed): a model
+    /// may take from it what it computed from the same parameters (designs),
+    /// as long as the result equals [`StagedModel::start`]'s. Default: anew.
+    fn start_after(
+        previous: Option<&Self>,
+        parameters: &Self::Parameters,
+        inputs: &Self::Inputs,
+        start_time: f64,
+    ) -> ModelResult<Self> {
+        let _ = previous;
+        Self::start(parameters, inputs, start_time)
+    }
     /// One line for the log after initialization.
     fn summary(parameters: &Self::Parameters) -> String;
     /// Settings that are legal but known to misbehave.
@@ -116,6 +129,9 @@ pub struct Staged<S: StagedModel> {
     start_time: f64,
     interface: Interface,
     running: Option<S>,
+    /// The model dropped last, kept only for [`StagedModel::start_after`] to
+    /// reuse its designs; nothing of it is visible through the API.
+    retired: Option<S>,
 }
 
 impl<S: StagedModel> Clone for Staged<S> {
@@ -126,6 +142,8 @@ impl<S: StagedModel> Clone for Staged<S> {
             start_time: self.start_time,
             interface: self.interface,
             running: self.running.clone(),
+            // A cache: a copy builds its designs anew if it needs them.
+            retired: None,
         }
     }
 }
@@ -133,7 +151,7 @@ impl<S: StagedModel> Clone for Staged<S> {
 impl<S: StagedModel> Default for Staged<S> {
     fn default() -> Self {
         let (parameters, inputs) = S::defaults();
-        Staged { parameters, inputs, start_time: 0.0, interface: Interface::CoSimulation, running: None }
+        Staged { parameters, inputs, start_time: 0.0, interface: Interface::CoSimulation, running: None, retired: None }
     }
 }
 
@@ -142,9 +160,17 @@ impl<S: StagedModel> Staged<S> {
     #[inline]
     pub fn running(&mut self) -> ModelResult<&mut S> {
         if self.running.is_none() {
-            self.running = Some(S::start(&self.parameters, &self.inputs, self.start_time)?);
+            self.running = Some(S::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
         }
         self.running.as_mut().ok_or_else(|| "internal error: no model".to_string())
+    }
+
+    /// Drops the running model (the next need builds it anew), keeping it
+    /// for [`StagedModel::start_after`].
+    fn retire(&mut self) {
+        if let Some(model) = self.running.take() {
+            self.retired = Some(model);
+        }
     }
 
     /// The running model, if it was built.
@@ -197,7 +223,7 @@ impl<S: StagedModel> Model for Staged<S> {
         }
         if let Some(parameters) = parameters {
             if parameters != self.parameters {
-                self.running = None;
+                self.retire();
             }
             self.parameters = parameters;
         }
@@ -207,7 +233,7 @@ impl<S: StagedModel> Model for Staged<S> {
 
     fn enter_initialization_mode(&mut self, start_time: f64, _stop_time: Option<f64>) -> ModelResult {
         self.start_time = start_time;
-        self.running = None;
+        self.retire();
         Ok(())
     }
 
@@ -225,6 +251,10 @@ impl<S: StagedModel> Model for Staged<S> {
 
     fn warnings(&self) -> Vec<String> {
         S::warnings(&self.parameters)
+    }
+
+    fn reset_from(&mut self, previous: Self) {
+        self.retired = previous.running.or(previous.retired);
     }
 }
 

@@ -177,7 +177,7 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
         GetDirectionalDerivative | GetAdjointDerivative => {
             let flag = if f == GetDirectionalDerivative { "providesDirectionalDerivatives" } else { "providesAdjointDerivatives" };
             if !capability(flag) {
-                (Error, "FMI 3.0.2 §2.2.11: the FMU does not provide these derivatives (capability flag false)")
+                (Error, "FMI 3.0.2 §2.2.12: the FMU does not provide these derivatives (capability flag false)")
             } else {
                 legal(
                     &[InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode, Terminated],

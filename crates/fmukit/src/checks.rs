@@ -32,10 +32,8 @@ pub fn check<B: Copy + PartialEq>(table: &Variables<B>, interfaces: &Interfaces)
         check_variable(table, v, interfaces).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
         check_aliases(table, v).map_err(|e| format!("variable \"{}\": {e}", v.name))?;
     }
-    if interfaces.model_exchange && table.derivatives().count() == 0 && table.event_indicators().count() == 0 {
-        // An ME model without states or events is legal (Stair), if it has time events;
-        // nothing to check here.
-    }
+    // Model Exchange needs neither states nor event indicators: a model of
+    // time events alone (Stair) is legal (FMI 3.0 §3.1), so nothing is checked.
     if interfaces.scheduled_execution {
         let input_clocks = table.clocks().filter(|c| c.causality == Causality::Input).count();
         if input_clocks == 0 {

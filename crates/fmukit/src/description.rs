@@ -170,6 +170,21 @@ pub fn table_values<M: crate::Model>(
     Ok(())
 }
 
+/// The `nominal` attributes of the continuous states (1 where a state has
+/// none), element by element: the default of
+/// [`crate::ModelExchange::nominals`].
+pub fn table_nominals<M: crate::Model>(model: &mut M, out: &mut [f64]) -> crate::ModelResult {
+    let description = registered::<M>()?;
+    let mut slots = out.iter_mut();
+    for variable in description.variables.continuous_states() {
+        let n = crate::instance::extent(model, description, variable)?;
+        for _ in 0..n {
+            *slots.next().ok_or("internal error: too few places for the nominals")? = variable.nominal.unwrap_or(1.0);
+        }
+    }
+    Ok(())
+}
+
 /// Sets the variables `which` picks to `values`, element by element, through
 /// [`crate::Model::set_batch`] (so that nothing changes on error).
 pub fn set_table_values<M: crate::Model>(

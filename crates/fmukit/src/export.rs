@@ -214,7 +214,7 @@ macro_rules! __count {
 /// [`fmu`](crate::fmu) registration.
 ///
 /// ```ignore
-/// fmukit::export_fmus!(fmukit::fmu::<Dahlquist>().model_exchange().co_simulation_by_solver().build());
+/// fmukit::export_fmus!(fmukit::fmu::<Dahlquist>().model_exchange().co_simulation_by_solver(0.1).build());
 /// ```
 #[macro_export]
 macro_rules! export_fmus {

@@ -209,6 +209,15 @@ pub trait Model: Sized + Default + Clone + Send + 'static {
     fn exit_configuration_mode(&mut self) -> ModelResult {
         Ok(())
     }
+
+    /// `fmi2Reset` / `fmi3Reset` made this model anew (`Default`, then the
+    /// start values); `previous` is the one it replaces. A model may keep from
+    /// it what is costly to compute again from the same parameters (a design,
+    /// a factorisation), as long as nothing the API shows differs from a
+    /// model that never had a predecessor. Default: `previous` is dropped.
+    fn reset_from(&mut self, previous: Self) {
+        let _ = previous;
+    }
 }
 
 /// Co-Simulation: the model steps itself.
@@ -269,8 +278,7 @@ pub trait ModelExchange: Model {
     /// Typical magnitudes of the continuous states (default: the states'
     /// `nominal` attributes, or 1).
     fn nominals(&mut self, out: &mut [f64]) -> ModelResult {
-        out.fill(1.0);
-        Ok(())
+        crate::description::table_nominals(self, out)
     }
 
     /// The time moved (the integrator's, between events; fmukit's solver's
@@ -342,7 +350,7 @@ pub enum Interval {
 }
 
 /// Exact partial derivatives: `∂ unknown / ∂ known` at the current point.
-/// fmukit checks the causalities (FMI 2.0 §2.1.9, FMI 3.0 §2.2.11) and
+/// fmukit checks the causalities (FMI 2.0 §2.1.9, FMI 3.0 §2.2.12) and
 /// assembles directional and adjoint derivatives from the entries.
 pub trait Derivatives: Model {
     /// One entry of the Jacobian, `(variable, element)` of each side; in Model

@@ -120,7 +120,8 @@ impl<M: CoSimulation> CoSimulationSlot<M> for On {
     #[inline(always)]
     fn step(model: &mut M, _: &mut (), now: f64, h: f64, options: StepOptions) -> ModelResult<Stepped> {
         let end = now + h;
-        let sample = if options.early_return_allowed {
+        // Early only when the description says it may be (mightReturnEarlyFromDoStep).
+        let sample = if options.early_return_allowed && M::MIGHT_RETURN_EARLY {
             model.next_event_time().filter(|&t| t > now && t < end && !same_instant(t, end))
         } else {
             None

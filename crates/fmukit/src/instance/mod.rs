@@ -406,7 +406,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     pub fn reset(&mut self) -> CallResult {
         self.require("Reset", allowed::ANY)?;
         let model = fresh_model::<M>(self.description, self.options, self.resources.as_deref(), &self.instance_name)?;
-        self.model = model;
+        let previous = std::mem::replace(&mut self.model, model);
+        self.model.reset_from(previous);
         self.phase = Phase::Instantiated;
         self.start_time = 0.0;
         self.stop_time = None;
