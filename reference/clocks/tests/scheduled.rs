@@ -104,7 +104,9 @@ fn activations_off_the_rules_are_refused_and_count_nothing() {
 fn reading_intervals_and_ticks_consumes_them_only_when_the_call_succeeds() {
     let fmu = initialized();
     assert_eq!(intervals(fmu, &[IN_CLOCK3]), (Status::Ok, vec![(0.0, NOT_YET_KNOWN)]));
-    assert_eq!(intervals(fmu, &[IN_CLOCK1]), (Status::Ok, vec![(1.0, UNCHANGED)]), "a constant interval");
+    // A constant clock's interval is queried in Initialization Mode only
+    // (FMI 3.0.2 §2.2.8, table "Overview of Clock types").
+    assert_eq!(intervals(fmu, &[IN_CLOCK1]).0, Status::Error, "a constant interval, in Clock Activation Mode");
     for t in 0..=4 {
         assert_eq!(activate(fmu, IN_CLOCK1, f64::from(t)), Status::Ok);
         if t == 2 {
@@ -121,6 +123,29 @@ fn reading_intervals_and_ticks_consumes_them_only_when_the_call_succeeds() {
     assert_eq!(intervals(fmu, &[IN_CLOCK3]), (Status::Ok, vec![(0.0, UNCHANGED)]));
     assert_eq!(activate(fmu, IN_CLOCK3, 4.0), Status::Ok, "the countdown's tick: 4 + 0");
     assert_eq!(total_ticks(fmu), 6);
+    free(fmu);
+}
+
+/// A constant clock's interval in Initialization Mode: qualified Changed the
+/// first time (nothing was reported before, FMI 3.0.2 §2.2.8.4), Unchanged
+/// after; again Changed after fmi3Reset; a refused call commits nothing.
+#[test]
+fn a_constant_interval_is_reported_changed_once_per_initialization() {
+    let fmu = initialized();
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!((API.fmi3Reset)(fmu), Status::Ok);
+        assert_eq!((API.fmi3EnterInitializationMode)(fmu, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+    }
+    assert_eq!(intervals(fmu, &[IN_CLOCK1, IN_CLOCK2]).0, Status::Error, "a triggered clock has no interval");
+    assert_eq!(intervals(fmu, &[IN_CLOCK1]), (Status::Ok, vec![(1.0, CHANGED)]), "the refused call reported nothing");
+    assert_eq!(intervals(fmu, &[IN_CLOCK1]), (Status::Ok, vec![(1.0, UNCHANGED)]));
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!((API.fmi3Reset)(fmu), Status::Ok);
+        assert_eq!((API.fmi3EnterInitializationMode)(fmu, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+    }
+    assert_eq!(intervals(fmu, &[IN_CLOCK1]), (Status::Ok, vec![(1.0, CHANGED)]), "after a reset");
     free(fmu);
 }
 

@@ -227,6 +227,9 @@ pub struct Instance<M: Model, C: Capabilities<M>> {
     pub(crate) returned_binaries: Vec<Vec<u8>>,
     /// Scheduled Execution: the last activation of each clock.
     pub(crate) activations: Vec<scheduled::Activation>,
+    /// The constant clocks whose interval `fmi3GetIntervalDecimal` reported
+    /// (qualified Changed once, then Unchanged) since instantiation or reset.
+    pub(crate) reported_intervals: Vec<u32>,
     /// The last step ended because the model asked to end the simulation
     /// (FMI 2.0 `fmi2GetBooleanStatus(fmi2Terminated)` after `fmi2Discard`).
     pub(crate) simulation_ended: bool,
@@ -262,6 +265,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             returned_strings: Vec::new(),
             returned_binaries: Vec::new(),
             activations: Vec::new(),
+            reported_intervals: Vec::new(),
             simulation_ended: false,
         })
     }
@@ -414,6 +418,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.time = 0.0;
         self.solver = Default::default();
         self.activations.clear();
+        self.reported_intervals.clear();
         self.simulation_ended = false;
         self.logger.log(Status::Ok, || "reset to the start values".into());
         Ok(())

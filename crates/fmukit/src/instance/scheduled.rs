@@ -141,12 +141,34 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             if attributes.interval_variability == IntervalVariability::Triggered {
                 return Err(CallError::error(format!("\"{}\" is a triggered clock: it has no interval", clock.name)));
             }
+            if attributes.interval_variability == IntervalVariability::Constant
+                && self.phase != super::Phase::InitializationMode
+            {
+                return Err(CallError::error(format!(
+                    "\"{}\" is a constant clock (intervalDecimal in modelDescription.xml): its interval is queried in \
+                     Initialization Mode only (FMI 3.0.2 §2.2.8, table \"Overview of Clock types\"), not in \"{}\"",
+                    clock.name,
+                    self.options.phase_name(self.phase)
+                )));
+            }
             clocks.push((clock, attributes));
         }
         let mut out = Vec::with_capacity(vrs.len());
+        // Committed only when the whole call succeeds.
+        let mut reported = Vec::new();
         for (clock, attributes) in clocks {
             let entry = match (attributes.interval_variability, attributes.interval) {
-                (IntervalVariability::Constant, Some(interval)) => (interval, IntervalQualifier::Unchanged),
+                // Changed the first time this instance reports it (nothing was
+                // reported before, §2.2.8.4), Unchanged after.
+                (IntervalVariability::Constant, Some(interval)) => {
+                    let vr = clock.value_reference;
+                    if self.reported_intervals.contains(&vr) || reported.contains(&vr) {
+                        (interval, IntervalQualifier::Unchanged)
+                    } else {
+                        reported.push(vr);
+                        (interval, IntervalQualifier::Changed)
+                    }
+                }
                 _ => match ScheduledSlotCall::<M, C>::interval(&mut self.model, clock)? {
                     Interval::NotYetKnown => (0.0, IntervalQualifier::NotYetKnown),
                     Interval::Unchanged(interval) => (checked_interval(clock, interval)?, IntervalQualifier::Unchanged),
@@ -155,6 +177,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             };
             out.push(entry);
         }
+        self.reported_intervals.extend(reported);
         Ok(out)
     }
 
