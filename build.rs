@@ -31,6 +31,7 @@ mod description {
     pub mod arrays;
     pub mod clock;
     pub mod controller;
+    pub mod controller_se;
     pub mod helicopter;
     pub mod parts;
     pub mod plant;
@@ -41,9 +42,9 @@ mod description {
     pub mod xml;
     pub mod xml3;
 
-    /// The FMUs, as `src/models/mod.rs` lists them.
-    pub static ALL: [&vocabulary::ModelInfo; 4] =
-        [&helicopter::INFO, &plant::INFO, &controller::INFO, &turbulence::INFO];
+    /// The FMUs, as `src/models/mod.rs` lists them (`EVERY`).
+    pub static ALL: [&vocabulary::ModelInfo; 5] =
+        [&helicopter::INFO, &plant::INFO, &controller::INFO, &turbulence::INFO, &controller_se::INFO];
 }
 
 /// What this script compiles (a folder: any file in it), so that an edit regenerates the XML.
@@ -59,8 +60,14 @@ fn main() {
 
     for info in description::ALL {
         let table = description::variables::Variables::new(info);
-        let generated = description::xml::generate(&table, &version)
-            .unwrap_or_else(|e| panic!("rendering {}'s modelDescription.xml failed: {e}", info.model_identifier));
+        // An FMU of FMI 3.0 only has no FMI 2.0 description: empty files, so
+        // that the library's `include_str!` finds one for every FMU.
+        let generated = if info.fmi2 {
+            description::xml::generate(&table, &version)
+                .unwrap_or_else(|e| panic!("rendering {}'s modelDescription.xml failed: {e}", info.model_identifier))
+        } else {
+            description::xml::ModelDescription { xml: String::new(), guid: String::new() }
+        };
         let fmi3 = description::xml3::generate(&table, &version).unwrap_or_else(|e| {
             panic!("rendering {}'s FMI 3.0 modelDescription.xml failed: {e}", info.model_identifier)
         });

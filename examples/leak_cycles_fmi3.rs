@@ -3,7 +3,9 @@
 //! rotating through every FMU and each kind of instance it offers:
 //! Co-Simulation (a whole array set, noise on), Co-Simulation with event mode
 //! and early return (Event Mode at each sample), Model Exchange (initial
-//! event, integrator calls, a time event, the Jacobian and its adjoint); in
+//! event, integrator calls, a time event, the Jacobian and its adjoint),
+//! Scheduled Execution (activations at the clock's ticks, refused ones and
+//! refused clock functions); in
 //! each, FMU states got, serialised, deserialised, set and freed, arrays read
 //! whole, refused calls (their messages are allocated: a wrong nValues, an
 //! array element's own value reference, a step not from the current time, a
@@ -18,7 +20,6 @@ use fmi3::api::*;
 
 use fmi3::{real_outputs, Family, Fmi3, Kind};
 use heli_fmu::description::{Causality, Description};
-use heli_fmu::models;
 use std::ptr::null_mut;
 
 /// FMU state round trip: get, serialise (and a refused short buffer), deserialise, set, free both.
@@ -75,6 +76,21 @@ fn cycle(d: &'static Description, kind: Kind) -> f64 {
     assert_eq!(fmu.set_f64(&inputs, &held), Status::Ok);
     let mut checksum = 0.0;
     match kind {
+        Kind::ScheduledExecution => {
+            let (t, clock) = (fmu.interval(), d.fmi3.clock.as_ref().unwrap().value_reference);
+            for k in 0..3 {
+                assert_eq!(fmu.activate(k as f64 * t), Status::Ok, "{}", fmu.last_message());
+            }
+            states(&fmu, || unsafe {
+                assert_eq!(fmi3ActivateModelPartition(i, clock, 3.0 * t), Status::Ok);
+            });
+            // Refused (each message allocated): a repeated tick, one off the grid, the clock functions.
+            assert_eq!(fmu.activate(2.0 * t), Status::Error);
+            assert_eq!(fmu.activate(3.5 * t), Status::Error);
+            assert_eq!(unsafe { fmi3GetClock(i, &clock, 1, &mut 0) }, Status::Error);
+            assert_eq!(unsafe { fmi3GetIntervalDecimal(i, &clock, 1, &mut 0.0, &mut 0) }, Status::Error);
+            assert_eq!(fmu.activate(3.0 * t), Status::Ok, "{}", fmu.last_message());
+        }
         Kind::CoSimulation => {
             assert_eq!(fmu.step(0.01).0, Status::Ok, "{}", fmu.last_message());
             states(&fmu, || unsafe {
@@ -161,11 +177,8 @@ fn cycle(d: &'static Description, kind: Kind) -> f64 {
 
 fn main() {
     let cycles: usize = std::env::args().nth(1).and_then(|n| n.parse().ok()).unwrap_or(10_000);
-    let plan: Vec<(&'static Description, Kind)> = models::ALL
-        .iter()
-        .map(|m| m.description())
-        .flat_map(|d| fmi3::kinds(d).into_iter().map(move |k| (d, k)))
-        .collect();
+    let plan: Vec<(&'static Description, Kind)> =
+        fmi3::every_fmu().flat_map(|d| fmi3::kinds(d).into_iter().map(move |k| (d, k))).collect();
     let mut checksum = 0.0;
     for n in 0..cycles {
         let (d, kind) = plan[n % plan.len()];

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="2.0" modelName="Helicopter" guid="{3ea15006-ceff-99cb-aabd-dcde20a6ce60}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
+  fmiVersion="2.0" modelName="Helicopter" guid="{cea3d392-1883-1805-1237-23c6c7a10a2d}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange
     modelIdentifier="Helicopter" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation
@@ -733,56 +733,56 @@
       <Real unit="ft/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 161 -->
-    <ScalarVariable name="u" valueReference="160" description="Forward (body x) velocity perturbation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="ft/s" nominal="8.0"/>
+    <ScalarVariable name="u" valueReference="160" description="Forward (body x) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="ft/s" nominal="8.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 162 -->
-    <ScalarVariable name="v" valueReference="161" description="Lateral (body y) velocity perturbation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="ft/s" nominal="8.0"/>
+    <ScalarVariable name="v" valueReference="161" description="Lateral (body y) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="ft/s" nominal="8.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 163 -->
-    <ScalarVariable name="p" valueReference="162" description="Roll rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
+    <ScalarVariable name="p" valueReference="162" description="Roll rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="q" valueReference="163" description="Pitch rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
+    <ScalarVariable name="q" valueReference="163" description="Pitch rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="phi" valueReference="164" description="Roll angle (Euler)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.25"/>
+    <ScalarVariable name="phi" valueReference="164" description="Roll angle (Euler) (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" nominal="0.25" start="0.0"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="theta" valueReference="165" description="Pitch angle (Euler)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.25"/>
+    <ScalarVariable name="theta" valueReference="165" description="Pitch angle (Euler) (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" nominal="0.25" start="0.0"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="a" valueReference="166" description="Longitudinal main-rotor flapping angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.1"/>
+    <ScalarVariable name="a" valueReference="166" description="Longitudinal main-rotor flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" nominal="0.1" start="0.0"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="b" valueReference="167" description="Lateral main-rotor flapping angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.1"/>
+    <ScalarVariable name="b" valueReference="167" description="Lateral main-rotor flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" nominal="0.1" start="0.0"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="w" valueReference="168" description="Vertical (body z, positive down) velocity perturbation" causality="output" variability="continuous" initial="calculated">
-      <Real unit="ft/s" nominal="5.0"/>
+    <ScalarVariable name="w" valueReference="168" description="Vertical (body z, positive down) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="ft/s" nominal="5.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="r" valueReference="169" description="Yaw rate" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" nominal="0.5"/>
+    <ScalarVariable name="r" valueReference="169" description="Yaw rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" nominal="0.5" start="0.0"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="r_fb" valueReference="170" description="Yaw-rate gyro low-pass filter state" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s" displayUnit="deg/s" nominal="0.5"/>
+    <ScalarVariable name="r_fb" valueReference="170" description="Yaw-rate gyro low-pass filter state (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" nominal="0.5" start="0.0"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="c" valueReference="171" description="Longitudinal stabilizer-bar flapping angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.2"/>
+    <ScalarVariable name="c" valueReference="171" description="Longitudinal stabilizer-bar flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" nominal="0.2" start="0.0"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="d" valueReference="172" description="Lateral stabilizer-bar flapping angle" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg" nominal="0.2"/>
+    <ScalarVariable name="d" valueReference="172" description="Lateral stabilizer-bar flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact">
+      <Real unit="rad" displayUnit="deg" nominal="0.2" start="0.0"/>
     </ScalarVariable>
     <!-- index 174 -->
     <ScalarVariable name="delta_lat" valueReference="173" description="Applied lateral cyclic pitch (pilot plus controller, after the actuator limits)" causality="output" variability="continuous" initial="calculated">
@@ -1478,19 +1478,6 @@
       <Unknown index="337" dependencies="148 149 150 151 152 153 154 161 162 163 164 165 166 167 168 169 170 171 172 173"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="161"/>
-      <Unknown index="162"/>
-      <Unknown index="163"/>
-      <Unknown index="164"/>
-      <Unknown index="165"/>
-      <Unknown index="166"/>
-      <Unknown index="167"/>
-      <Unknown index="168"/>
-      <Unknown index="169"/>
-      <Unknown index="170"/>
-      <Unknown index="171"/>
-      <Unknown index="172"/>
-      <Unknown index="173"/>
       <Unknown index="174"/>
       <Unknown index="175"/>
       <Unknown index="176"/>

@@ -141,8 +141,9 @@ pub fn decode_code<T: Copy>(code: u8, codes: &[(u8, T)], what: &str) -> Result<T
 
 /// First bytes of every serialised state of this crate.
 pub const MAGIC: [u8; 8] = *b"HELIFMU\0";
-/// Bumped whenever a layout changes.
-pub const FORMAT_VERSION: u32 = 2;
+/// Bumped whenever a layout changes (3: the helicopter FMUs' payload carries
+/// the initial states, issue 24; docs/SAVED_STATE.md).
+pub const FORMAT_VERSION: u32 = 3;
 /// Most bytes of caller data a blob may carry.
 pub const MAX_CALLER_BYTES: usize = 256;
 

@@ -118,7 +118,8 @@ fn platform_binaries(dir: &Path) -> Result<Vec<(Platform, PathBuf)>, String> {
 }
 
 /// Writes `target/fmu/<modelIdentifier>.fmu` (FMI 2.0) and
-/// `target/fmu/fmi3/<modelIdentifier>.fmu` (FMI 3.0) for every FMU, with
+/// `target/fmu/fmi3/<modelIdentifier>.fmu` (FMI 3.0) for every FMU (the FMI
+/// 3.0 edition only for `HelicopterControllerSE`), with
 /// `binaries` (platform, library; the same library serves both editions), and
 /// the system `target/fmu/HelicopterSystem.ssp`, and returns their paths, the
 /// FMI 2.0 `Helicopter.fmu` first.
@@ -127,7 +128,9 @@ fn package(binaries: &[(Platform, PathBuf)]) -> Result<Vec<PathBuf>, String> {
     let folder = target_dir()?.join("fmu");
     let mut written = Edition::ALL
         .iter()
-        .flat_map(|&edition| heli_fmu::models::ALL.iter().map(move |model| (edition, model.description())))
+        .flat_map(|&edition| heli_fmu::models::EVERY.iter().map(move |model| (edition, model.description())))
+        // HelicopterControllerSE exists in FMI 3.0 only.
+        .filter(|(edition, description)| *edition == Edition::Fmi3 || description.has_fmi2())
         .map(|(edition, description)| {
             let fmu = edition.fmu_path(&folder, description.model_identifier());
             heli_fmu::package::write_edition_fmu(description, edition, &binaries, &fmu).map_err(|e| e.to_string())?;

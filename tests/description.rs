@@ -143,7 +143,8 @@ fn pinned_names_exist_with_their_kind() {
 fn states_and_signals_come_from_the_layout() {
     for (k, s) in STATES.iter().enumerate() {
         let v = by_name(s.name).expect("state");
-        assert_eq!((v.unit, v.description.as_str()), (Some(s.unit), s.description));
+        assert_eq!(v.unit, Some(s.unit));
+        assert!(v.description.starts_with(s.description), "{}: {}", s.name, v.description);
         assert_eq!(by_name(&format!("noise_std[{}]", k + 1)).expect("noise_std").unit, Some(s.unit));
     }
     for s in REFERENCES {
@@ -179,6 +180,15 @@ fn start_values_and_attribute_combinations() {
             }
             Causality::Input => {
                 assert_eq!((v.variability, initial, v.start), (Variability::Continuous, None, Some(Start::Real(0.0))))
+            }
+            // The state outputs' start values are the initial states (initial = exact, start 0: trim).
+            Causality::Output if matches!(v.binding, Binding::State(_)) => {
+                assert_eq!(
+                    (v.variability, initial, v.start),
+                    (Variability::Continuous, Some(Initial::Exact), Some(Start::Real(0.0))),
+                    "{}",
+                    v.name
+                )
             }
             Causality::Output => assert_eq!((initial, has_start), (Some(Initial::Calculated), false), "{}", v.name),
             Causality::CalculatedParameter => {
@@ -219,7 +229,7 @@ fn model_structure_lists_every_output_and_initial_unknown() {
         .iter()
         .filter(|v| {
             v.causality == Causality::CalculatedParameter
-                || v.causality == Causality::Output
+                || (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
                 || matches!(v.binding, Binding::Derivative(_))
         })
         .map(index)
@@ -233,8 +243,9 @@ fn model_structure_lists_every_output_and_initial_unknown() {
 }
 
 /// Every FMU of the library: ModelStructure lists exactly its outputs, its derivatives,
-/// and as initial unknowns its outputs, calculated parameters and derivatives (FMI 2.0
-/// §2.2.8), read from its generated XML.
+/// and as initial unknowns its outputs (but those with initial = exact, the initial
+/// states, which are knowns), calculated parameters and derivatives (FMI 2.0 §2.2.8),
+/// read from its generated XML.
 #[test]
 fn every_fmu_lists_its_unknowns() {
     for model in heli_fmu::models::ALL {
@@ -256,7 +267,8 @@ fn every_fmu_lists_its_unknowns() {
         let outputs = of(&|v| v.causality == Causality::Output);
         let derivatives = of(&|v| matches!(v.binding, Binding::Derivative(_)));
         let initial = of(&|v| {
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+                || v.causality == Causality::CalculatedParameter
                 || matches!(v.binding, Binding::Derivative(_))
         });
         assert!(!outputs.is_empty(), "{id}");
@@ -450,7 +462,7 @@ fn fmi3_committed_copy(model_identifier: &str) -> PathBuf {
 #[test]
 fn fmi3_committed_copies_are_current() {
     let update = std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some_and(|v| v == "1");
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let path = fmi3_committed_copy(d.model_identifier());
         if update {
@@ -475,7 +487,7 @@ fn fmi3_committed_copies_are_current() {
 
 #[test]
 fn fmi3_instantiation_token_is_the_hash_of_the_description() {
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let token = d.fmi3.instantiation_token;
         let hex: String = token.chars().filter(|c| c.is_ascii_hexdigit()).collect();
@@ -490,32 +502,50 @@ fn fmi3_instantiation_token_is_the_hash_of_the_description() {
 
 #[test]
 fn fmi3_header_and_interfaces() {
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let xml = d.fmi3.xml;
+        // Scheduled Execution: HelicopterControllerSE alone (FMI 3.0 only, no
+        // Co-Simulation), its sample as the one clock.
+        let scheduled = d.model_identifier() == "HelicopterControllerSE";
+        let co_simulation =
+            ["hasEventMode=\"true\"", "providesIntermediateUpdate=\"false\"", "mightReturnEarlyFromDoStep=\"true\""];
         for attribute in [
             "fmiVersion=\"3.0\"".to_string(),
             format!("modelName=\"{}\"", d.model_identifier()),
             format!("version=\"{}\"", env!("CARGO_PKG_VERSION")),
             "variableNamingConvention=\"structured\"".to_string(),
-            "hasEventMode=\"true\"".to_string(),
-            "providesIntermediateUpdate=\"false\"".to_string(),
-            "mightReturnEarlyFromDoStep=\"true\"".to_string(),
             "providesAdjointDerivatives=\"true\"".to_string(),
-        ] {
+        ]
+        .into_iter()
+        .chain(co_simulation.iter().filter(|_| !scheduled).map(|a| a.to_string()))
+        {
             assert!(xml.contains(&attribute), "{}: {attribute}", d.model_identifier());
         }
         assert_eq!(xml.contains("<ModelExchange"), d.info().model_exchange, "{}", d.model_identifier());
-        assert!(xml.contains("<CoSimulation"));
-        // Scheduled Execution: the controller alone, with its sample as the one clock.
-        let scheduled = d.model_identifier() == "HelicopterController";
+        assert_eq!(xml.contains("<CoSimulation"), !scheduled, "{}", d.model_identifier());
+        assert_eq!(d.has_fmi2(), !scheduled, "{}: the SE controller exists in FMI 3.0 only", d.model_identifier());
         assert_eq!(xml.contains("<ScheduledExecution"), scheduled, "{}", d.model_identifier());
         assert_eq!(xml.matches("<Clock ").count(), scheduled as usize, "{}", d.model_identifier());
         if scheduled {
             assert!(xml.contains(
-                "causality=\"input\" variability=\"discrete\" intervalVariability=\"constant\" intervalDecimal=\"0.01\""
+                "causality=\"input\" variability=\"discrete\" intervalVariability=\"constant\" intervalDecimal=\"0.01\" priority=\"0\""
             ));
-            assert_eq!(d.fmi3.clock.as_ref().map(|c| c.value_reference), Some(d.variables.len() as u32));
+            let clock = d.fmi3.clock.as_ref().map(|c| c.value_reference);
+            assert_eq!(clock, Some(d.variables.len() as u32));
+            // Every input and output is a clocked variable of it, discrete (§2.4.7.4 clocks).
+            let clocked = format!("clocks=\"{}\"", clock.unwrap());
+            for v in d.variables.all() {
+                if matches!(v.causality, Causality::Input | Causality::Output) {
+                    assert!(v.clocked && v.variability == Variability::Discrete, "{}", v.name);
+                    let open = xml.find(&format!("name=\"{}\"", v.name)).unwrap();
+                    let element = &xml[open..open + xml[open..].find("/>").unwrap()];
+                    assert!(element.contains(&clocked), "{}: {element}", v.name);
+                } else {
+                    assert!(!v.clocked, "{}", v.name);
+                }
+            }
+            assert!(d.xml.is_empty() && d.guid.is_empty(), "no FMI 2.0 description");
         }
         assert!(!xml.contains("fmi2") && !xml.contains("logStatusPending"), "no FMI 2.0 names in FMI 3.0");
     }
@@ -550,10 +580,17 @@ fn fmi3_arrays_declare_their_dimensions_and_row_major_starts() {
 /// derivatives, each naming an FMI 3.0 variable; dependencies name FMI 3.0 variables.
 #[test]
 fn fmi3_model_structure_names_fmi3_variables() {
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let id = d.model_identifier();
-        let fmi3_vrs: BTreeSet<u32> = d.fmi3.variables.iter().map(|v| v.value_reference).collect();
+        // The clock is a known too (a clocked output depends on it).
+        let fmi3_vrs: BTreeSet<u32> = d
+            .fmi3
+            .variables
+            .iter()
+            .map(|v| v.value_reference)
+            .chain(d.fmi3.clock.as_ref().map(|c| c.value_reference))
+            .collect();
         let of = |keep: &dyn Fn(&Variable) -> bool| -> BTreeSet<u32> {
             d.fmi3
                 .variables
@@ -582,7 +619,9 @@ fn fmi3_model_structure_names_fmi3_variables() {
         assert_eq!(listed("Output"), of(&|v| v.causality == Causality::Output), "{id}");
         assert_eq!(listed("ContinuousStateDerivative"), derivatives, "{id}");
         let initial = of(&|v| {
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter) || v.derivative_of.is_some()
+            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+                || v.causality == Causality::CalculatedParameter
+                || v.derivative_of.is_some()
         });
         assert_eq!(listed("InitialUnknown"), initial, "{id}");
     }

@@ -529,8 +529,9 @@ fn start_values_come_from_the_table() {
         if description.model_identifier() == "Helicopter" {
             // 4 enumerations/boolean + 13 Q + 4 R + seed + 13 sigma + period + 10 inputs, then the digital
             // controller's 4 + 4 delta_max + weights + 13 x_max, and 3 gust inputs; then the 44 scales of
-            // the flown plant and the 44 of the design model (issue 18).
-            assert_eq!(checked, 46 + 22 + 3 + 2 * 44);
+            // the flown plant and the 44 of the design model (issue 18); the 13 initial states (the state
+            // outputs' start values, issue 24).
+            assert_eq!(checked, 46 + 22 + 3 + 2 * 44 + 13);
         }
     }
 }

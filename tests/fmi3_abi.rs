@@ -501,15 +501,18 @@ fn serialised_states_continue_identically() {
     assert_eq!(a.get_f64(&outputs, outputs.len()), b.get_f64(&outputs, outputs.len()));
 }
 
-/// Scheduled Execution (HelicopterController): one `fmi3ActivateModelPartition`
-/// per tick `t_k = k · interval` gives, bit for bit, the commands of a
-/// Co-Simulation controller stepping from `t_{k−1}` to `t_k` on the same
-/// measured inputs; a tick off the grid, skipped or repeated is refused and
-/// changes nothing (the next legal tick still matches).
+/// Scheduled Execution (HelicopterControllerSE) against the Co-Simulation
+/// controller (HelicopterController): one `fmi3ActivateModelPartition` per
+/// tick `t_k = k · interval`, after the measured inputs of `t_k` were set,
+/// gives bit for bit the commands the Co-Simulation controller applies from
+/// `t_k` on the same inputs (set at `t_k`, before its step to `t_{k+1}`): the
+/// command computed at `t_{k−1}`. A tick off the grid, skipped or repeated is
+/// refused and changes nothing (the next legal tick still matches).
 #[test]
 fn scheduled_execution_equals_co_simulation_sample_by_sample() {
-    let d = heli_fmu::description::controller();
-    let clock = d.fmi3.clock.as_ref().expect("HelicopterController declares its sample clock");
+    let d = heli_fmu::description::controller_se();
+    let cs_d = heli_fmu::description::controller();
+    let clock = d.fmi3.clock.as_ref().expect("HelicopterControllerSE declares its sample clock");
     let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
     let name = CString::new("fmi3 se").unwrap();
     let token = CString::new(d.fmi3.instantiation_token).unwrap();
@@ -530,19 +533,24 @@ fn scheduled_execution_equals_co_simulation_sample_by_sample() {
     };
     assert!(!instance.is_null(), "fmi3InstantiateScheduledExecution refused");
     let scheduled = Fmi3 { instance, log };
-    let co_simulation = Fmi3::co_simulation(d, false, false);
+    let co_simulation = Fmi3::co_simulation(cs_d, false, false);
     scheduled.init();
     co_simulation.init();
-    let inputs = real_vrs(d, Causality::Input);
-    let outputs = real_vrs(d, Causality::Output);
-    assert!(!inputs.is_empty() && !outputs.is_empty());
+    // The same names in both (measured states and references in, commands out).
+    let names = |d: &Description, causality| -> Vec<String> {
+        real_vrs(d, causality).iter().map(|&vr| d.variables.by_value_reference(vr).unwrap().name.clone()).collect()
+    };
+    assert_eq!(names(d, Causality::Input), names(cs_d, Causality::Input));
+    assert_eq!(names(d, Causality::Output), names(cs_d, Causality::Output));
+    let (inputs, outputs) = (real_vrs(d, Causality::Input), real_vrs(d, Causality::Output));
+    let (cs_inputs, cs_outputs) = (real_vrs(cs_d, Causality::Input), real_vrs(cs_d, Causality::Output));
     let h = clock.interval;
     let activate = |t: f64| unsafe { fmi3ActivateModelPartition(scheduled.instance, clock.value_reference, t) };
     let mut moved = false;
-    for k in 1..=60 {
+    for k in 0..=60 {
         let measured: Vec<f64> = (0..inputs.len()).map(|j| 0.02 * ((k * (j + 3)) as f64).sin()).collect();
         assert_eq!(scheduled.set_f64(&inputs, &measured), Status::Ok);
-        assert_eq!(co_simulation.set_f64(&inputs, &measured), Status::Ok);
+        assert_eq!(co_simulation.set_f64(&cs_inputs, &measured), Status::Ok);
         let t = k as f64 * h;
         if k % 10 == 5 {
             let before = scheduled.get_f64(&outputs, outputs.len());
@@ -554,11 +562,11 @@ fn scheduled_execution_equals_co_simulation_sample_by_sample() {
             }
         }
         assert_eq!(activate(t), Status::Ok, "{:?}", scheduled.log.lock().unwrap().last());
-        co_simulation.step((k - 1) as f64 * h, h);
-        let (a, b) = (scheduled.get_f64(&outputs, outputs.len()), co_simulation.get_f64(&outputs, outputs.len()));
+        let (a, b) = (scheduled.get_f64(&outputs, outputs.len()), co_simulation.get_f64(&cs_outputs, cs_outputs.len()));
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(&a), bits(&b), "sample {k} at t = {t} s");
         moved |= a.iter().any(|&c| c != 0.0);
+        co_simulation.step(t, h);
     }
     assert!(moved, "the commands moved (the comparison is not between zeros)");
 }

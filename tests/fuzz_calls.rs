@@ -34,7 +34,7 @@
 
 #[path = "common/callbacks.rs"]
 mod callbacks;
-use heli_fmu::description::{Causality, Description, ValueType, Variable};
+use heli_fmu::description::{Causality, Description, Initial, ValueType, Variable};
 use heli_fmu::fmi2::exports::*;
 use heli_fmu::fmi2::types::*;
 use heli_fmu::models;
@@ -205,8 +205,10 @@ fn judge_set(d: &Description, phase: Phase, vr: u32, wanted: Family, value: f64)
         return Verdict::Unspecified("not a variable of this type");
     };
     let allowed = match (v.causality, phase) {
-        // Footnotes 1 and 3: initial = exact (the parameters) before initialization ends.
+        // Footnotes 1 and 3: initial = exact (the parameters, and the state outputs'
+        // start values: the initial states) before initialization ends.
         (Causality::Parameter, Phase::Instantiated | Phase::InitializationMode) => true,
+        (Causality::Output, Phase::Instantiated | Phase::InitializationMode) => v.initial == Some(Initial::Exact),
         // Footnote 3: inputs in initialization mode; footnote 6: inputs in step complete.
         (Causality::Input, Phase::InitializationMode | Phase::StepComplete) => true,
         // Footnote 1 names initial = exact/approx, which inputs do not declare.
@@ -621,7 +623,11 @@ fn the_model_of_the_table_judges_known_calls() {
     assert!(!legal(&at(StepComplete), &Call::DoStep(0.5, 0.01)), "not at the current time");
     assert!(forbidden(&at(StepComplete), &Call::SetReal(vr("Q[1]"), 1.0)), "a fixed parameter after initialization");
     assert!(legal(&at(InitializationMode), &Call::SetReal(vr("Q[1]"), 1.0)));
-    assert!(forbidden(&at(Instantiated), &Call::SetReal(vr("u"), 1.0)), "an output");
+    assert!(forbidden(&at(Instantiated), &Call::SetReal(vr("delta_lat"), 1.0)), "a calculated output");
+    // The state outputs' start values (initial = exact) are the initial states (issue 24).
+    assert!(legal(&at(Instantiated), &Call::SetReal(vr("u"), 1.0)), "an exact output before initialization");
+    assert!(legal(&at(InitializationMode), &Call::SetReal(vr("u"), 1.0)));
+    assert!(forbidden(&at(StepComplete), &Call::SetReal(vr("u"), 1.0)), "a state after initialization");
     assert!(legal(&at(StepComplete), &Call::SetReal(vr("u_ref"), 1.0)));
     assert!(forbidden(&at(Terminated), &Call::SetReal(vr("u_ref"), 1.0)));
     assert!(forbidden(&at(Instantiated), &Call::GetReal(vr("u"))));

@@ -1,6 +1,7 @@
 //! Random FMI 3.0 call sequences through the C ABI (issue 17), for every FMU
 //! of the library and each kind of instance it offers (Co-Simulation without
-//! event mode, with event mode and early return, Model Exchange): every call
+//! event mode, with event mode and early return, Model Exchange, Scheduled
+//! Execution with activations on, off and beside the clock's ticks): every call
 //! returns the status a reference model of the FMI 3.0 state machine predicts,
 //! a refused call changes nothing (the serialised FMU state is byte for byte
 //! the same before and after it, and the state too), and every case ends
@@ -34,8 +35,7 @@ mod fmi3;
 use fmi3::api::*;
 
 use fmi3::{Family, Fmi3, Kind, Var};
-use heli_fmu::description::{Causality, Description, ValueType};
-use heli_fmu::models;
+use heli_fmu::description::{Causality, Description, Initial, ValueType};
 use proptest::prelude::*;
 use std::ptr::{null, null_mut};
 use std::time::Duration;
@@ -67,6 +67,14 @@ enum Call {
     SetElement(usize, usize),
     SetInt64(usize, i64),
     SetBoolean(usize, bool),
+    /// fmi3ActivateModelPartition at the next tick plus this many ticks (0: the next tick).
+    Activate(i8),
+    /// fmi3ActivateModelPartition half a tick after the next tick.
+    ActivateOffGrid,
+    /// fmi3GetIntervalDecimal of the clock (or of nothing, where the FMU has none).
+    GetInterval,
+    /// fmi3GetClock / fmi3SetClock of the clock (or of nothing).
+    ClockAccess(bool),
     GetState,
     SetState,
     FreeState,
@@ -114,6 +122,10 @@ fn call() -> impl Strategy<Value = Call> {
         1 => (any::<usize>(), 1..200usize).prop_map(|(i, k)| Call::SetElement(i, k)),
         1 => (any::<usize>(), -1..5i64).prop_map(|(i, v)| Call::SetInt64(i, v)),
         1 => (any::<usize>(), any::<bool>()).prop_map(|(i, v)| Call::SetBoolean(i, v)),
+        3 => prop_oneof![6 => Just(0i8), 1 => Just(-1i8), 1 => Just(1i8), 1 => Just(-3i8)].prop_map(Call::Activate),
+        1 => Just(Call::ActivateOffGrid),
+        1 => Just(Call::GetInterval),
+        1 => any::<bool>().prop_map(Call::ClockAccess),
         1 => Just(Call::GetState),
         1 => Just(Call::SetState),
         1 => Just(Call::FreeState),
@@ -133,6 +145,7 @@ enum Phase {
     EventMode,
     ContinuousTimeMode,
     StepMode,
+    ClockActivationMode,
     Terminated,
 }
 
@@ -142,10 +155,17 @@ struct Model {
     start: f64,
     stop: Option<f64>,
     time: f64,
+    /// Scheduled Execution: how many ticks were activated (the next is `start + ticks·T`).
+    ticks: u64,
 }
 
 impl Model {
-    const NEW: Model = Model { phase: Phase::Instantiated, start: 0.0, stop: None, time: 0.0 };
+    const NEW: Model = Model { phase: Phase::Instantiated, start: 0.0, stop: None, time: 0.0, ticks: 0 };
+
+    /// The time of the next tick plus `offset` ticks.
+    fn tick(&self, interval: f64, offset: f64) -> f64 {
+        self.start + (self.ticks as f64 + offset) * interval
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -193,22 +213,29 @@ fn judge_set(d: &Description, kind: Kind, phase: Phase, v: &Var, value: f64, del
     } else {
         &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode]
     };
-    if !phases.contains(&phase) {
+    if !phases.contains(&phase) && phase != ClockActivationMode {
         return Verdict::Forbidden("no fmi3Set{VariableType} in this state");
     }
     if delta != 0 {
         return Verdict::Forbidden("nValues is not the element count");
     }
+    let first = d.variables.by_value_reference(v.vr).unwrap();
+    // A continuous state of a Model Exchange instance (the state outputs).
+    let state = kind == Kind::ModelExchange && d.variables.all().iter().any(|x| x.derivative_of == Some(v.vr));
     let allowed = match (causality(d, v), phase) {
         (Causality::Parameter, Instantiated | InitializationMode) => true,
-        (Causality::Input, InitializationMode | EventMode | StepMode) => true,
+        // initial = exact (the state outputs: the initial states, §2.3.2, §2.3.3).
+        (Causality::Output, Instantiated | InitializationMode) => first.initial == Some(Initial::Exact),
+        // Continuous-time states: Continuous-Time Mode (§3.2.1) and Event Mode
+        // (§2.3.5, reinit = false, the default).
+        (Causality::Output, ContinuousTimeMode | EventMode) => state,
+        (Causality::Input, InitializationMode | EventMode | StepMode | ClockActivationMode) => true,
         // Continuous-Time Mode: continuous inputs (all Float64 inputs here are continuous).
         (Causality::Input, ContinuousTimeMode) => !discrete,
         // Instantiated lists initial = exact or approx, which inputs do not declare.
         (Causality::Input, Instantiated) => return Verdict::Unspecified("an input in Instantiated"),
         _ => false,
     };
-    let _ = kind;
     if !allowed {
         return Verdict::Forbidden("the state's list excludes this variable");
     }
@@ -291,7 +318,22 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         }
     };
     let nx = d.variables.n_continuous_states();
+    let se = kind == Kind::ScheduledExecution;
     match call {
+        // §5.2.1: strictly increasing activation times, once per tick, at the
+        // clock's ticks (constant interval from the start time).
+        Call::Activate(offset) if se => {
+            let verdict = if *offset == 0 { Verdict::Legal(&[]) } else { Verdict::Forbidden("not the next tick") };
+            only(&[ClockActivationMode], "Clock Activation Mode only", verdict)
+        }
+        Call::ActivateOffGrid if se => {
+            only(&[ClockActivationMode], "Clock Activation Mode only", Verdict::Forbidden("off the clock's grid"))
+        }
+        Call::Activate(_) | Call::ActivateOffGrid => Verdict::Forbidden("Scheduled Execution only"),
+        // The constant clock's interval: Initialization Mode only (§2.2.9, §5.2.1).
+        Call::GetInterval if se => only(&[InitializationMode], "Initialization Mode only", Verdict::Legal(&[])),
+        Call::GetInterval => Verdict::Forbidden("no clock"),
+        Call::ClockAccess(_) => Verdict::Forbidden("no clock that fmi3GetClock / fmi3SetClock act on"),
         Call::EnterInitialization(start, stop) => {
             if phase != Instantiated {
                 return Verdict::Forbidden("only in Instantiated");
@@ -389,9 +431,11 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         Call::SetState | Call::SerializeRoundTrip if state_live => Verdict::Legal(&[]),
         Call::SetState | Call::SerializeRoundTrip => Verdict::Forbidden("no FMU state (NULL)"),
         Call::DeserializeBytes(_) => Verdict::Forbidden("random bytes"),
-        Call::Terminate => {
-            only(&[EventMode, ContinuousTimeMode, StepMode], "only in super state Initialized", Verdict::Legal(&[]))
-        }
+        Call::Terminate => only(
+            &[EventMode, ContinuousTimeMode, StepMode, ClockActivationMode],
+            "only in super state Initialized",
+            Verdict::Legal(&[]),
+        ),
         Call::Reset => Verdict::Legal(&[]),
     }
 }
@@ -401,10 +445,12 @@ fn advance(kind: Kind, m: &Model, saved: &Option<Model>, call: &Call, last: f64)
     let mut next = *m;
     match call {
         Call::EnterInitialization(start, stop) => {
-            (next.start, next.stop, next.time) = (*start, *stop, *start);
+            (next.start, next.stop, next.time, next.ticks) = (*start, *stop, *start, 0);
             next.phase = Phase::InitializationMode;
         }
         Call::ExitInitialization if kind == Kind::CoSimulation => next.phase = Phase::StepMode,
+        Call::ExitInitialization if kind == Kind::ScheduledExecution => next.phase = Phase::ClockActivationMode,
+        Call::Activate(_) => next.ticks += 1,
         Call::ExitInitialization => next.phase = Phase::EventMode,
         Call::EnterEventMode => next.phase = Phase::EventMode,
         Call::EnterStepMode => next.phase = Phase::StepMode,
@@ -436,6 +482,7 @@ fn observe(fmu: &Fmi3) -> Phase {
         Some("event mode") => Phase::EventMode,
         Some("continuous-time mode") => Phase::ContinuousTimeMode,
         Some("step mode") => Phase::StepMode,
+        Some("clock activation mode") => Phase::ClockActivationMode,
         Some("terminated") => Phase::Terminated,
         _ => panic!("{}: no state in \"{message}\"", fmu.id()),
     }
@@ -575,6 +622,35 @@ fn run(d: &'static Description, kind: Kind, calls: &[Call]) -> Vec<Status> {
                     }
                     None => fmi3SetBoolean(i, null(), 0, null(), 0),
                 },
+                Call::Activate(offset) => match &d.fmi3.clock {
+                    Some(c) => fmi3ActivateModelPartition(i, c.value_reference, model.tick(c.interval, *offset as f64)),
+                    None => fmi3ActivateModelPartition(i, 0, 0.0),
+                },
+                Call::ActivateOffGrid => match &d.fmi3.clock {
+                    Some(c) => fmi3ActivateModelPartition(i, c.value_reference, model.tick(c.interval, 0.5)),
+                    None => fmi3ActivateModelPartition(i, 0, 0.5),
+                },
+                Call::GetInterval => match &d.fmi3.clock {
+                    Some(c) => {
+                        let (mut interval, mut qualifier) = (f64::NAN, 0);
+                        let status = fmi3GetIntervalDecimal(i, &c.value_reference, 1, &mut interval, &mut qualifier);
+                        if status == Status::Ok {
+                            assert_eq!(interval, c.interval, "{id}: the declared intervalDecimal");
+                            assert!(qualifier == 1 || qualifier == 2, "{id}: qualifier {qualifier}");
+                        }
+                        status
+                    }
+                    None => fmi3GetIntervalDecimal(i, null(), 0, null_mut(), null_mut()),
+                },
+                Call::ClockAccess(get) => {
+                    let vrs: Vec<u32> = d.fmi3.clock.iter().map(|c| c.value_reference).collect();
+                    let (mut out, flags) = (vec![0u8; vrs.len().max(1)], vec![1u8; vrs.len().max(1)]);
+                    if *get {
+                        fmi3GetClock(i, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+                    } else {
+                        fmi3SetClock(i, vrs.as_ptr(), vrs.len(), flags.as_ptr())
+                    }
+                }
                 Call::GetState => fmi3GetFMUState(i, &mut state),
                 Call::SetState => fmi3SetFMUState(i, state),
                 Call::FreeState => fmi3FreeFMUState(i, &mut state),
@@ -663,8 +739,7 @@ fn run_all(calls: Vec<Call>) {
     let (tx, rx) = std::sync::mpsc::channel();
     let case = calls.clone();
     std::thread::spawn(move || {
-        for model in models::ALL {
-            let d = model.description();
+        for d in fmi3::every_fmu() {
             for kind in fmi3::kinds(d) {
                 let statuses = run(d, kind, &case);
                 assert_eq!(statuses.len(), case.len());
@@ -691,6 +766,7 @@ fn sequence() -> impl Strategy<Value = Vec<Call>> {
                 Call::UpdateDiscreteStates,
                 Call::EnterStepMode,
                 Call::EnterContinuousTimeMode,
+                Call::Activate(0),
             ],
         );
         calls
@@ -743,6 +819,33 @@ fn the_model_of_the_fmi3_state_machine_judges_known_calls() {
     assert!(legal(Kind::CoSimulation, &at(Terminated), &Call::Reset));
     let stopped = Model { phase: StepMode, stop: Some(1.0), ..Model::NEW };
     assert!(!legal(Kind::CoSimulation, &stopped, &Call::Step(2.0)), "past stopTime");
+    // The state outputs (issue 24): exact start values before initialization
+    // ends; continuous states in Model Exchange's Continuous-Time and Event Mode.
+    let theta = vars.float64.iter().position(|v| v.name == "theta").unwrap();
+    assert!(legal(Kind::CoSimulation, &at(Instantiated), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(legal(Kind::ModelExchange, &at(InitializationMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(forbidden(Kind::CoSimulation, &at(StepMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(legal(Kind::ModelExchange, &at(ContinuousTimeMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(legal(Kind::ModelExchange, &at(EventMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(forbidden(Kind::ModelExchange, &at(Terminated), &Call::SetFloat64(theta, 0.1, 0)));
+    let delta_lat = vars.float64.iter().position(|v| v.name == "delta_lat").unwrap();
+    assert!(forbidden(Kind::ModelExchange, &at(InitializationMode), &Call::SetFloat64(delta_lat, 0.1, 0)));
+    // Scheduled Execution (HelicopterControllerSE): the next tick only, in Clock Activation Mode.
+    let se = heli_fmu::description::controller_se();
+    let se_vars = Vars::of(se);
+    let judge_se = |m: &Model, c: &Call| judge(se, Kind::ScheduledExecution, &se_vars, m, false, c);
+    let cam = at(ClockActivationMode);
+    assert!(matches!(judge_se(&cam, &Call::Activate(0)), Verdict::Legal(_)));
+    for wrong in [Call::Activate(-1), Call::Activate(1), Call::ActivateOffGrid, Call::Step(0.01), Call::EnterEventMode]
+    {
+        assert!(matches!(judge_se(&cam, &wrong), Verdict::Forbidden(_)), "{wrong:?}");
+    }
+    assert!(matches!(judge_se(&at(InitializationMode), &Call::Activate(0)), Verdict::Forbidden(_)));
+    assert!(matches!(judge_se(&at(InitializationMode), &Call::GetInterval), Verdict::Legal(_)));
+    assert!(matches!(judge_se(&cam, &Call::GetInterval), Verdict::Forbidden(_)));
+    let u = se_vars.float64.iter().position(|v| v.name == "u").unwrap();
+    assert!(matches!(judge_se(&cam, &Call::SetFloat64(u, 1.0, 0)), Verdict::Legal(_)), "a clocked input");
+    assert!(matches!(judge_se(&at(Terminated), &Call::SetFloat64(u, 1.0, 0)), Verdict::Forbidden(_)));
 }
 
 /// A bug the fuzzer found: a parameter value the FMU accepts one by one

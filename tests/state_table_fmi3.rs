@@ -2,10 +2,12 @@
 //! call by call (issue 17): every one of the 75 `fmi3*` functions of
 //! `fmi3Functions.h`, on every FMU of the library, for each kind of instance it
 //! offers — Co-Simulation without event mode, Co-Simulation with
-//! `eventModeUsed` (and `earlyReturnAllowed`), Model Exchange where declared —
-//! in every state that kind reaches: Instantiated, Initialization Mode, Event
-//! Mode (Model Exchange; Co-Simulation with event mode), Continuous-Time Mode
-//! (Model Exchange), Step Mode (Co-Simulation), Terminated.
+//! `eventModeUsed` (and `earlyReturnAllowed`), Model Exchange where declared,
+//! Scheduled Execution (HelicopterControllerSE) — in every state that kind
+//! reaches: Instantiated, Initialization Mode, Event Mode (Model Exchange;
+//! Co-Simulation with event mode), Continuous-Time Mode (Model Exchange), Step
+//! Mode (Co-Simulation), Clock Activation Mode (Scheduled Execution, §5.2.1),
+//! Terminated.
 //!
 //! The expected table is [`standard`], from FMI 3.0 §2.3 (the common states:
 //! super state "FMU State Setable", Instantiated, Initialization Mode, super
@@ -43,16 +45,15 @@ use fmi3::api::*;
 
 use fmi3::{boolean_starts, integer_starts, pick, real_starts, Family, Fmi3, Kind};
 use heli_fmu::description::{Causality, Description};
-use heli_fmu::models;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 
 // ------------------------------------------------------------------ the standard's table
 
 /// The FMI 3.0 states these FMUs reach (Configuration, Reconfiguration,
-/// Intermediate Update, Clock Activation and Step Discarded Mode need
-/// structural parameters, intermediate update, Scheduled Execution or a
-/// discarded step, none of which they have).
+/// Intermediate Update, Clock Update and Step Discarded Mode need structural
+/// parameters, intermediate update, output clocks or a discarded step, none
+/// of which they have).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum S {
     Instantiated,
@@ -60,6 +61,7 @@ enum S {
     EventMode,
     ContinuousTimeMode,
     StepMode,
+    ClockActivationMode,
     Terminated,
 }
 
@@ -69,6 +71,7 @@ fn states(kind: Kind) -> &'static [S] {
         Kind::CoSimulation => &[Instantiated, InitializationMode, StepMode, Terminated],
         Kind::CoSimulationWithEvents => &[Instantiated, InitializationMode, EventMode, StepMode, Terminated],
         Kind::ModelExchange => &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated],
+        Kind::ScheduledExecution => &[Instantiated, InitializationMode, ClockActivationMode, Terminated],
     }
 }
 
@@ -215,7 +218,9 @@ fn is_set(f: F) -> bool {
 /// structural parameters, `hasEventMode = true`, no `<ScheduledExecution>`, no
 /// `maxOutputDerivativeOrder`, no `providesEvaluateDiscreteStates`, no event
 /// indicators, `canGetAndSetFMUState` and `canSerializeFMUState` = true;
-/// clocks only where `<ScheduledExecution>` is declared, for it alone.
+/// clocks only where `<ScheduledExecution>` is declared, for it alone: one
+/// time-based input clock of constant interval, no shift, no
+/// `supportsFraction`, no output clocks (so no Clock Update Mode).
 fn standard(f: F, kind: Kind, s: S) -> Expect {
     use Expect::*;
     use F::*;
@@ -223,6 +228,7 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
     let legal = |states: &[S]| if states.contains(&s) { Ok } else { Error };
     let me = kind == Kind::ModelExchange;
     let events = kind == Kind::CoSimulationWithEvents;
+    let se = kind == Kind::ScheduledExecution;
     match f {
         GetVersion
         | InstantiateModelExchange
@@ -239,8 +245,9 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         EnterInitializationMode => legal(&[Instantiated]),
         // Initialization Mode: "Function fmi3ExitInitializationMode".
         ExitInitializationMode => legal(&[InitializationMode]),
-        // Super state Initialized (Event, Continuous-Time and Step Mode): fmi3Terminate.
-        Terminate => legal(&[EventMode, ContinuousTimeMode, StepMode]),
+        // Super state Initialized (Event, Continuous-Time, Step and Clock
+        // Activation Mode): fmi3Terminate.
+        Terminate => legal(&[EventMode, ContinuousTimeMode, StepMode, ClockActivationMode]),
         // §3.2 Continuous-Time Mode lists fmi3EnterEventMode (Model Exchange);
         // §4.2 Step Mode lists it for Co-Simulation, "must not be called, if
         // fmi3InstantiateCoSimulation signaled eventModeUsed = fmi3False".
@@ -250,25 +257,39 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         // fmi3Get{VariableType}: Initialization, Event, Continuous-Time, Step
         // Mode and Terminated list it; Instantiated does not (its table of
         // equations names "Get variable start values", but its allowed calls do not).
-        f if is_get(f) => legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, Terminated]),
+        // Clock Activation Mode (§5.2.1) lists fmi3Get{VariableTypeExclClock}.
+        f if is_get(f) => {
+            legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode, Terminated])
+        }
         // fmi3Set{VariableType}: Instantiated (initial = exact or approx: the
         // parameters), Initialization Mode (initial = exact, inputs), Event and
         // Step Mode (inputs, tunable parameters), Continuous-Time Mode
-        // (continuous inputs and states); not Terminated.
-        f if is_set(f) => legal(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode]),
-        // Clocks: only for clocks, and no Co-Simulation or Model Exchange
-        // instance of these FMUs has one (HelicopterController's clock serves
-        // Scheduled Execution only, which this table does not cover); an empty
-        // list is no clock either.
+        // (continuous inputs and states), Clock Activation Mode (inputs,
+        // tunable parameters; §5.2.1); not Terminated.
+        f if is_set(f) => {
+            legal(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode])
+        }
+        // The constant clock of Scheduled Execution: §2.2.9's "Overview of
+        // Clock types" lists fmi3GetInterval and fmi3GetShift in
+        // Initialization Mode for it (whose list of §2.3.3 has them); Clock
+        // Activation Mode allows fmi3GetInterval* for tunable and changing
+        // clocks only (§5.2.1). No supportsFraction: no *Fraction.
+        GetIntervalDecimal | GetShiftDecimal if se => legal(&[InitializationMode]),
+        // fmi3GetClock serves output clocks (Clock Update Mode, §5.2.2) and
+        // fmi3SetClock Event Mode (ME, CS); fmi3SetInterval*/SetShift* fixed
+        // and tunable clocks. No Co-Simulation or Model Exchange instance of
+        // these FMUs has a clock; an empty list is no clock either.
         GetClock | SetClock | GetIntervalDecimal | GetIntervalFraction | GetShiftDecimal | GetShiftFraction
         | SetIntervalDecimal | SetIntervalFraction | SetShiftDecimal | SetShiftFraction => Error,
         // "must not be called if the FMU contains no structural parameter".
         EnterConfigurationMode | ExitConfigurationMode => Error,
-        // §3.2 Continuous-Time Mode and §4.2 Step Mode list them.
+        // §3.2 Continuous-Time Mode and §4.2 Step Mode list them (§5.2.1
+        // Clock Activation Mode does not).
         GetNumberOfVariableDependencies | GetVariableDependencies => legal(&[ContinuousTimeMode, StepMode]),
-        // Initialization, Event, Continuous-Time, Step Mode, Terminated ("No restrictions").
+        // Initialization, Event, Continuous-Time, Step Mode, Terminated ("No
+        // restrictions"); Clock Activation Mode (§5.2.1).
         GetDirectionalDerivative | GetAdjointDerivative => {
-            legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, Terminated])
+            legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode, Terminated])
         }
         // A capability: "The FMU signals the support of fmi3EvaluateDiscreteStates
         // via the capability flag providesEvaluateDiscreteStates", not declared.
@@ -306,11 +327,12 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         // Co-Simulation only.
         EnterStepMode if events => legal(&[EventMode]),
         EnterStepMode => Error,
-        DoStep if !me => legal(&[StepMode]),
+        DoStep if kind.is_co_simulation() => legal(&[StepMode]),
         DoStep => Error,
         // Step Mode and Terminated, only up to maxOutputDerivativeOrder (not declared: 0).
         GetOutputDerivatives => Error,
-        // Scheduled Execution only (§5).
+        // Scheduled Execution only (§5.2.1: Clock Activation Mode).
+        ActivateModelPartition if se => legal(&[ClockActivationMode]),
         ActivateModelPartition => Error,
         _ => unreachable!("{f:?}"),
     }
@@ -348,8 +370,28 @@ const DIFFERENCES: &[Difference] = &[
     (F::GetVariableDependencies, None, S::Terminated, Expect::Ok, "as above"),
 ];
 
+/// The cells of Scheduled Execution where the FMU answers otherwise (the
+/// second field is unused: these are for Scheduled Execution instances only).
+const SE_DIFFERENCES: &[Difference] = &[
+    (
+        F::GetNumberOfVariableDependencies,
+        None,
+        S::InitializationMode,
+        Expect::Ok,
+        "SE: no state of §5.2 lists the dependency functions; the FMU answers wherever fmi3Get* is legal",
+    ),
+    (F::GetNumberOfVariableDependencies, None, S::ClockActivationMode, Expect::Ok, "as above"),
+    (F::GetNumberOfVariableDependencies, None, S::Terminated, Expect::Ok, "as above"),
+    (F::GetVariableDependencies, None, S::InitializationMode, Expect::Ok, "as above"),
+    (F::GetVariableDependencies, None, S::ClockActivationMode, Expect::Ok, "as above"),
+    (F::GetVariableDependencies, None, S::Terminated, Expect::Ok, "as above"),
+];
+
 /// The FMU's documented answer where it differs from the standard.
 fn difference(f: F, kind: Kind, s: S) -> Option<&'static Difference> {
+    if kind == Kind::ScheduledExecution {
+        return SE_DIFFERENCES.iter().find(|d| d.0 == f && d.2 == s);
+    }
     let me = kind == Kind::ModelExchange;
     DIFFERENCES.iter().find(|d| d.0 == f && d.1.is_none_or(|m| m == me) && d.2 == s)
 }
@@ -370,6 +412,7 @@ fn after(f: F, kind: Kind, s: S) -> S {
     match f {
         F::EnterInitializationMode => S::InitializationMode,
         F::ExitInitializationMode if kind == Kind::CoSimulation => S::StepMode,
+        F::ExitInitializationMode if kind == Kind::ScheduledExecution => S::ClockActivationMode,
         F::ExitInitializationMode => S::EventMode,
         F::EnterEventMode => S::EventMode,
         F::Terminate => S::Terminated,
@@ -416,6 +459,12 @@ fn reach(d: &'static Description, kind: Kind, s: S) -> Fmi3 {
                 assert_eq!(unsafe { fmi3EnterEventMode(fmu.instance) }, Status::Ok, "{}", fmu.last_message());
             }
         }
+        Kind::ScheduledExecution => {
+            // The ticks at the start time and one interval later.
+            for t in [0.0, fmu.interval()] {
+                assert_eq!(fmu.activate(t), Status::Ok, "{}: {}", fmu.id(), fmu.last_message());
+            }
+        }
     }
     if s == S::Terminated {
         assert_eq!(unsafe { fmi3Terminate(fmu.instance) }, Status::Ok);
@@ -446,6 +495,7 @@ fn observe(fmu: &Fmi3) -> S {
         "event mode" => S::EventMode,
         "continuous-time mode" => S::ContinuousTimeMode,
         "step mode" => S::StepMode,
+        "clock activation mode" => S::ClockActivationMode,
         "terminated" => S::Terminated,
         other => panic!("{}: no state named \"{other}\" ({message})", fmu.id()),
     };
@@ -522,6 +572,7 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
     let d = fmu.d;
     let i = fmu.instance;
     let nx = d.variables.n_continuous_states();
+    let clock = d.fmi3.clock.as_ref().map(|c| c.value_reference);
     let name = CString::new("another").unwrap();
     let token = CString::new(d.fmi3.instantiation_token).unwrap();
     let status = unsafe {
@@ -566,7 +617,7 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
                 };
                 let offered = match f {
                     InstantiateModelExchange => d.info().model_exchange,
-                    InstantiateCoSimulation => true,
+                    InstantiateCoSimulation => d.info().co_simulation,
                     _ => d.fmi3.xml.contains("<ScheduledExecution"),
                 };
                 assert_eq!(!other.is_null(), offered, "{}: {f:?}", fmu.id());
@@ -654,11 +705,39 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
             SetUInt64 => fmi3SetUInt64(i, null(), 0, null(), 0),
             SetString => fmi3SetString(i, null(), 0, null(), 0),
             SetBinary => fmi3SetBinary(i, null(), 0, null(), null(), 0),
-            GetClock => fmi3GetClock(i, null(), 0, null_mut()),
-            SetClock => fmi3SetClock(i, null(), 0, null()),
-            GetIntervalDecimal => fmi3GetIntervalDecimal(i, null(), 0, null_mut(), null_mut()),
+            // The FMU's clock where it has one (so that a refusal is not for a wrong reference).
+            GetClock => match clock {
+                Some(vr) => fmi3GetClock(i, &vr, 1, &mut 9),
+                None => fmi3GetClock(i, null(), 0, null_mut()),
+            },
+            SetClock => match clock {
+                Some(vr) => fmi3SetClock(i, &vr, 1, &1),
+                None => fmi3SetClock(i, null(), 0, null()),
+            },
+            GetIntervalDecimal => match clock {
+                Some(vr) => {
+                    let (mut interval, mut qualifier) = (f64::NAN, 9);
+                    let status = fmi3GetIntervalDecimal(i, &vr, 1, &mut interval, &mut qualifier);
+                    if status == Status::Ok {
+                        // The declared intervalDecimal; the first report is fmi3IntervalChanged (2).
+                        assert_eq!((interval, qualifier), (d.fmi3.clock.as_ref().unwrap().interval, 2), "{}", fmu.id());
+                    }
+                    status
+                }
+                None => fmi3GetIntervalDecimal(i, null(), 0, null_mut(), null_mut()),
+            },
             GetIntervalFraction => fmi3GetIntervalFraction(i, null(), 0, null_mut(), null_mut(), null_mut()),
-            GetShiftDecimal => fmi3GetShiftDecimal(i, null(), 0, null_mut()),
+            GetShiftDecimal => match clock {
+                Some(vr) => {
+                    let mut shift = f64::NAN;
+                    let status = fmi3GetShiftDecimal(i, &vr, 1, &mut shift);
+                    if status == Status::Ok {
+                        assert_eq!(shift, 0.0, "{}: no shift declared", fmu.id());
+                    }
+                    status
+                }
+                None => fmi3GetShiftDecimal(i, null(), 0, null_mut()),
+            },
             GetShiftFraction => fmi3GetShiftFraction(i, null(), 0, null_mut(), null_mut()),
             SetIntervalDecimal => fmi3SetIntervalDecimal(i, null(), 0, null()),
             SetIntervalFraction => fmi3SetIntervalFraction(i, null(), 0, null(), null()),
@@ -789,7 +868,12 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
                 }
                 status
             }
-            ActivateModelPartition => fmi3ActivateModelPartition(i, 0, 0.0),
+            // The next tick where the FMU has a clock (reach() activated the
+            // start time and one interval later in Clock Activation Mode).
+            ActivateModelPartition => match clock {
+                Some(vr) => fmi3ActivateModelPartition(i, vr, fmu.time + fmu.interval()),
+                None => fmi3ActivateModelPartition(i, 0, 0.0),
+            },
         }
     };
     Some(status)
@@ -847,7 +931,7 @@ fn no_mismatches() {
 }
 
 fn every_fmu() -> impl Iterator<Item = &'static Description> {
-    models::ALL.into_iter().map(|m| m.description())
+    fmi3::every_fmu()
 }
 
 /// Every function, each on a fresh instance prepared by `prepare` (in `s`).
@@ -914,10 +998,11 @@ fn the_fmi3_capability_flags_are_as_the_table_assumes() {
     for d in every_fmu() {
         let xml = d.fmi3.xml;
         let id = d.model_identifier();
-        for element in ["<CoSimulation", "<ModelExchange"] {
+        for element in ["<CoSimulation", "<ModelExchange", "<ScheduledExecution"] {
             let Some(tag) = xml.split(element).nth(1) else {
-                assert_eq!(element, "<ModelExchange", "{id}: no <CoSimulation>");
-                assert!(!d.info().model_exchange, "{id}");
+                assert!(element != "<CoSimulation" || !d.info().co_simulation, "{id}: no <CoSimulation>");
+                assert!(element != "<ModelExchange" || !d.info().model_exchange, "{id}");
+                assert!(element != "<ScheduledExecution" || d.fmi3.clock.is_none(), "{id}");
                 continue;
             };
             let tag = &tag[..tag.find('>').unwrap()];
@@ -939,6 +1024,10 @@ fn the_fmi3_capability_flags_are_as_the_table_assumes() {
 /// The list of differences names real cells (a typo would silently widen nothing).
 #[test]
 fn every_documented_difference_is_a_reachable_cell() {
+    for &(f, _, s, answer, why) in SE_DIFFERENCES {
+        assert!(states(Kind::ScheduledExecution).contains(&s), "{f:?} in {s:?}: not a state of Scheduled Execution");
+        assert_ne!(standard(f, Kind::ScheduledExecution, s), answer, "{f:?} in {s:?}: {why}: no difference");
+    }
     for &(f, me, s, answer, why) in DIFFERENCES {
         let kinds: Vec<Kind> = [Kind::CoSimulation, Kind::CoSimulationWithEvents, Kind::ModelExchange]
             .into_iter()

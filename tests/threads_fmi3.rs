@@ -3,8 +3,9 @@
 //! `instances_on_threads_match_the_serial_run` in `tests/fmi2_abi.rs`): every
 //! FMU, as Co-Simulation (with measurement noise where the FMU has it),
 //! Co-Simulation with event mode and early return (stopping at each sample,
-//! through Event Mode), and Model Exchange (time events, derivatives and
-//! outputs at a spread of states), each with two different inputs, all started
+//! through Event Mode), Model Exchange (time events, derivatives and
+//! outputs at a spread of states) and Scheduled Execution (HelicopterControllerSE,
+//! an activation per tick), each with two different inputs, all started
 //! together on their own threads.
 
 #[path = "common/fmi3.rs"]
@@ -14,7 +15,6 @@ use fmi3::api::*;
 
 use fmi3::{real_outputs, Family, Fmi3, Kind};
 use heli_fmu::description::{Causality, Description};
-use heli_fmu::models;
 use std::sync::{Arc, Barrier};
 
 fn bits(v: &[f64]) -> Vec<u64> {
@@ -41,6 +41,13 @@ fn run(d: &'static Description, kind: Kind, input: f64, start: Option<&Barrier>)
     assert_eq!(fmu.set_f64(&inputs, &held), Status::Ok);
     let mut trace = Vec::new();
     match kind {
+        Kind::ScheduledExecution => {
+            for k in 0..200 {
+                let t = k as f64 * fmu.interval();
+                assert_eq!(fmu.activate(t), Status::Ok, "{}", fmu.last_message());
+                trace.push(bits(&fmu.get_f64(&outputs, n_outputs).1));
+            }
+        }
         Kind::CoSimulation => {
             for _ in 0..200 {
                 assert_eq!(fmu.step(0.01).0, Status::Ok, "{}", fmu.last_message());
@@ -102,9 +109,7 @@ fn run(d: &'static Description, kind: Kind, input: f64, start: Option<&Barrier>)
 
 #[test]
 fn fmi3_instances_on_threads_match_the_serial_run() {
-    let runs: Vec<(&'static Description, Kind, f64)> = models::ALL
-        .into_iter()
-        .map(|m| m.description())
+    let runs: Vec<(&'static Description, Kind, f64)> = fmi3::every_fmu()
         .flat_map(|d| fmi3::kinds(d).into_iter().flat_map(move |k| [(d, k, 0.01), (d, k, 0.02)]))
         .collect();
     let serial: Vec<Vec<Vec<u64>>> = runs.iter().map(|&(d, k, u)| run(d, k, u, None)).collect();

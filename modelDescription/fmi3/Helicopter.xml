@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="3.0" modelName="Helicopter" instantiationToken="{093f27f4-38cd-1222-2e83-31f7e84b8841}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
+  fmiVersion="3.0" modelName="Helicopter" instantiationToken="{292a92fe-75a4-4dab-eff6-62a173e4f632}" description="Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure) with an LQR controller" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="Helicopter" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation
@@ -209,19 +209,19 @@
     <Float64 name="u_gust" valueReference="157" description="Gust velocity along body x (the air&apos;s velocity, subtracted from u by the aerodynamics) (held over each step; a controller does not see it)" causality="input" variability="continuous" unit="ft/s" start="0.0"/>
     <Float64 name="v_gust" valueReference="158" description="Gust velocity along body y (the air&apos;s velocity, subtracted from v by the aerodynamics) (held over each step; a controller does not see it)" causality="input" variability="continuous" unit="ft/s" start="0.0"/>
     <Float64 name="w_gust" valueReference="159" description="Gust velocity along body z, positive down (subtracted from w by the aerodynamics) (held over each step; a controller does not see it)" causality="input" variability="continuous" unit="ft/s" start="0.0"/>
-    <Float64 name="u" valueReference="160" description="Forward (body x) velocity perturbation" causality="output" variability="continuous" initial="calculated" unit="ft/s" nominal="8.0"/>
-    <Float64 name="v" valueReference="161" description="Lateral (body y) velocity perturbation" causality="output" variability="continuous" initial="calculated" unit="ft/s" nominal="8.0"/>
-    <Float64 name="p" valueReference="162" description="Roll rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
-    <Float64 name="q" valueReference="163" description="Pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
-    <Float64 name="phi" valueReference="164" description="Roll angle (Euler)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.25"/>
-    <Float64 name="theta" valueReference="165" description="Pitch angle (Euler)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.25"/>
-    <Float64 name="a" valueReference="166" description="Longitudinal main-rotor flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.1"/>
-    <Float64 name="b" valueReference="167" description="Lateral main-rotor flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.1"/>
-    <Float64 name="w" valueReference="168" description="Vertical (body z, positive down) velocity perturbation" causality="output" variability="continuous" initial="calculated" unit="ft/s" nominal="5.0"/>
-    <Float64 name="r" valueReference="169" description="Yaw rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="0.5"/>
-    <Float64 name="r_fb" valueReference="170" description="Yaw-rate gyro low-pass filter state" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="0.5"/>
-    <Float64 name="c" valueReference="171" description="Longitudinal stabilizer-bar flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.2"/>
-    <Float64 name="d" valueReference="172" description="Lateral stabilizer-bar flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.2"/>
+    <Float64 name="u" valueReference="160" description="Forward (body x) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="ft/s" nominal="8.0" start="0.0"/>
+    <Float64 name="v" valueReference="161" description="Lateral (body y) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="ft/s" nominal="8.0" start="0.0"/>
+    <Float64 name="p" valueReference="162" description="Roll rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
+    <Float64 name="q" valueReference="163" description="Pitch rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
+    <Float64 name="phi" valueReference="164" description="Roll angle (Euler) (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.25" start="0.0"/>
+    <Float64 name="theta" valueReference="165" description="Pitch angle (Euler) (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.25" start="0.0"/>
+    <Float64 name="a" valueReference="166" description="Longitudinal main-rotor flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.1" start="0.0"/>
+    <Float64 name="b" valueReference="167" description="Lateral main-rotor flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.1" start="0.0"/>
+    <Float64 name="w" valueReference="168" description="Vertical (body z, positive down) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="ft/s" nominal="5.0" start="0.0"/>
+    <Float64 name="r" valueReference="169" description="Yaw rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="0.5" start="0.0"/>
+    <Float64 name="r_fb" valueReference="170" description="Yaw-rate gyro low-pass filter state (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="0.5" start="0.0"/>
+    <Float64 name="c" valueReference="171" description="Longitudinal stabilizer-bar flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.2" start="0.0"/>
+    <Float64 name="d" valueReference="172" description="Lateral stabilizer-bar flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.2" start="0.0"/>
     <Float64 name="delta_lat" valueReference="173" description="Applied lateral cyclic pitch (pilot plus controller, after the actuator limits)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="delta_lon" valueReference="174" description="Applied longitudinal cyclic pitch (pilot plus controller, after the actuator limits)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
     <Float64 name="delta_ped" valueReference="175" description="Applied pedal (tail-rotor collective pitch) (pilot plus controller, after the actuator limits)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg"/>
@@ -287,19 +287,6 @@
     <ContinuousStateDerivative valueReference="334" dependencies="169 170"/>
     <ContinuousStateDerivative valueReference="335" dependencies="147 148 149 150 151 152 154 160 161 162 163 164 165 166 167 168 169 170 171 172"/>
     <ContinuousStateDerivative valueReference="336" dependencies="147 148 149 150 151 152 153 160 161 162 163 164 165 166 167 168 169 170 171 172"/>
-    <InitialUnknown valueReference="160"/>
-    <InitialUnknown valueReference="161"/>
-    <InitialUnknown valueReference="162"/>
-    <InitialUnknown valueReference="163"/>
-    <InitialUnknown valueReference="164"/>
-    <InitialUnknown valueReference="165"/>
-    <InitialUnknown valueReference="166"/>
-    <InitialUnknown valueReference="167"/>
-    <InitialUnknown valueReference="168"/>
-    <InitialUnknown valueReference="169"/>
-    <InitialUnknown valueReference="170"/>
-    <InitialUnknown valueReference="171"/>
-    <InitialUnknown valueReference="172"/>
     <InitialUnknown valueReference="173"/>
     <InitialUnknown valueReference="174"/>
     <InitialUnknown valueReference="175"/>

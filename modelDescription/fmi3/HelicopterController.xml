@@ -1,10 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="3.0" modelName="HelicopterController" instantiationToken="{a2fe727a-409c-2424-bbe6-51f7105cafa6}" description="Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.): sampled-data design, one sample of computation delay, actuator limits, sensor noise" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
+  fmiVersion="3.0" modelName="HelicopterController" instantiationToken="{492d97fd-02b6-d75f-2df8-4c5e3bb93494}" description="Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.): sampled-data design, one sample of computation delay, actuator limits, sensor noise" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
   <CoSimulation
     modelIdentifier="HelicopterController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true" providesIntermediateUpdate="false" mightReturnEarlyFromDoStep="true" canReturnEarlyAfterIntermediateUpdate="false"/>
-  <ScheduledExecution
-    modelIdentifier="HelicopterController" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
     <Unit name="ft/s">
       <BaseUnit m="1" s="-1" factor="0.3048"/>
@@ -146,7 +144,6 @@
       <Dimension start="4"/>
       <Dimension start="17"/>
     </Float64>
-    <Clock name="sample" valueReference="193" description="The controller&apos;s sample in Scheduled Execution: fmi3ActivateModelPartition at each tick runs one sample (ticks every 0.01 s from startTime; sample_period must stay 0.01 s)" causality="input" variability="discrete" intervalVariability="constant" intervalDecimal="0.01"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="120" dependencies=""/>

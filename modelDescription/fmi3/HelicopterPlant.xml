@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="3.0" modelName="HelicopterPlant" instantiationToken="{e51d9ced-7853-1571-e661-fcac17389dd4}" description="Yamaha R-50 small-scale helicopter, open-loop 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure), driven by the four controls and a gust" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
+  fmiVersion="3.0" modelName="HelicopterPlant" instantiationToken="{0702c4b7-6202-2319-d793-8757e43820d8}" description="Yamaha R-50 small-scale helicopter, open-loop 13-state linear model (Dharmayanda et al., Mettler&apos;s identified structure), driven by the four controls and a gust" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
   <ModelExchange
     modelIdentifier="HelicopterPlant" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation
@@ -98,19 +98,19 @@
     <Float64 name="u_gust" valueReference="51" description="Gust velocity along body x (the air&apos;s velocity, subtracted from u by the aerodynamics) (held over each step; a controller does not see it)" causality="input" variability="continuous" unit="ft/s" start="0.0"/>
     <Float64 name="v_gust" valueReference="52" description="Gust velocity along body y (the air&apos;s velocity, subtracted from v by the aerodynamics) (held over each step; a controller does not see it)" causality="input" variability="continuous" unit="ft/s" start="0.0"/>
     <Float64 name="w_gust" valueReference="53" description="Gust velocity along body z, positive down (subtracted from w by the aerodynamics) (held over each step; a controller does not see it)" causality="input" variability="continuous" unit="ft/s" start="0.0"/>
-    <Float64 name="u" valueReference="54" description="Forward (body x) velocity perturbation" causality="output" variability="continuous" initial="calculated" unit="ft/s" nominal="8.0"/>
-    <Float64 name="v" valueReference="55" description="Lateral (body y) velocity perturbation" causality="output" variability="continuous" initial="calculated" unit="ft/s" nominal="8.0"/>
-    <Float64 name="p" valueReference="56" description="Roll rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
-    <Float64 name="q" valueReference="57" description="Pitch rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
-    <Float64 name="phi" valueReference="58" description="Roll angle (Euler)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.25"/>
-    <Float64 name="theta" valueReference="59" description="Pitch angle (Euler)" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.25"/>
-    <Float64 name="a" valueReference="60" description="Longitudinal main-rotor flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.1"/>
-    <Float64 name="b" valueReference="61" description="Lateral main-rotor flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.1"/>
-    <Float64 name="w" valueReference="62" description="Vertical (body z, positive down) velocity perturbation" causality="output" variability="continuous" initial="calculated" unit="ft/s" nominal="5.0"/>
-    <Float64 name="r" valueReference="63" description="Yaw rate" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="0.5"/>
-    <Float64 name="r_fb" valueReference="64" description="Yaw-rate gyro low-pass filter state" causality="output" variability="continuous" initial="calculated" unit="rad/s" displayUnit="deg/s" nominal="0.5"/>
-    <Float64 name="c" valueReference="65" description="Longitudinal stabilizer-bar flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.2"/>
-    <Float64 name="d" valueReference="66" description="Lateral stabilizer-bar flapping angle" causality="output" variability="continuous" initial="calculated" unit="rad" displayUnit="deg" nominal="0.2"/>
+    <Float64 name="u" valueReference="54" description="Forward (body x) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="ft/s" nominal="8.0" start="0.0"/>
+    <Float64 name="v" valueReference="55" description="Lateral (body y) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="ft/s" nominal="8.0" start="0.0"/>
+    <Float64 name="p" valueReference="56" description="Roll rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
+    <Float64 name="q" valueReference="57" description="Pitch rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="1.0" start="0.0"/>
+    <Float64 name="phi" valueReference="58" description="Roll angle (Euler) (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.25" start="0.0"/>
+    <Float64 name="theta" valueReference="59" description="Pitch angle (Euler) (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.25" start="0.0"/>
+    <Float64 name="a" valueReference="60" description="Longitudinal main-rotor flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.1" start="0.0"/>
+    <Float64 name="b" valueReference="61" description="Lateral main-rotor flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.1" start="0.0"/>
+    <Float64 name="w" valueReference="62" description="Vertical (body z, positive down) velocity perturbation (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="ft/s" nominal="5.0" start="0.0"/>
+    <Float64 name="r" valueReference="63" description="Yaw rate (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="0.5" start="0.0"/>
+    <Float64 name="r_fb" valueReference="64" description="Yaw-rate gyro low-pass filter state (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad/s" displayUnit="deg/s" nominal="0.5" start="0.0"/>
+    <Float64 name="c" valueReference="65" description="Longitudinal stabilizer-bar flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.2" start="0.0"/>
+    <Float64 name="d" valueReference="66" description="Lateral stabilizer-bar flapping angle (its start value is the initial state, settable until initialization ends; 0: trim)" causality="output" variability="continuous" initial="exact" unit="rad" displayUnit="deg" nominal="0.2" start="0.0"/>
     <Float64 name="eig_re" valueReference="67" description="Real part of eigenvalue 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13 of the open-loop A of the chosen flight condition and variant" causality="calculatedParameter" variability="fixed" initial="calculated" unit="1/s">
       <Dimension start="13"/>
     </Float64>
@@ -158,33 +158,20 @@
     <ContinuousStateDerivative valueReference="103" dependencies="63 64"/>
     <ContinuousStateDerivative valueReference="104" dependencies="48 57 65"/>
     <ContinuousStateDerivative valueReference="105" dependencies="47 56 66"/>
-    <InitialUnknown valueReference="54" dependencies=""/>
-    <InitialUnknown valueReference="55" dependencies=""/>
-    <InitialUnknown valueReference="56" dependencies=""/>
-    <InitialUnknown valueReference="57" dependencies=""/>
-    <InitialUnknown valueReference="58" dependencies=""/>
-    <InitialUnknown valueReference="59" dependencies=""/>
-    <InitialUnknown valueReference="60" dependencies=""/>
-    <InitialUnknown valueReference="61" dependencies=""/>
-    <InitialUnknown valueReference="62" dependencies=""/>
-    <InitialUnknown valueReference="63" dependencies=""/>
-    <InitialUnknown valueReference="64" dependencies=""/>
-    <InitialUnknown valueReference="65" dependencies=""/>
-    <InitialUnknown valueReference="66" dependencies=""/>
     <InitialUnknown valueReference="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
     <InitialUnknown valueReference="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-    <InitialUnknown valueReference="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 51"/>
-    <InitialUnknown valueReference="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 52"/>
-    <InitialUnknown valueReference="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 51 52 53"/>
-    <InitialUnknown valueReference="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 50 51 52 53"/>
-    <InitialUnknown valueReference="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-    <InitialUnknown valueReference="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-    <InitialUnknown valueReference="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
-    <InitialUnknown valueReference="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48"/>
-    <InitialUnknown valueReference="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 50 53"/>
-    <InitialUnknown valueReference="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 50 52 53"/>
-    <InitialUnknown valueReference="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46"/>
-    <InitialUnknown valueReference="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 48"/>
-    <InitialUnknown valueReference="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47"/>
+    <InitialUnknown valueReference="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 51 54 59 60 63"/>
+    <InitialUnknown valueReference="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 52 55 58 61 63"/>
+    <InitialUnknown valueReference="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 51 52 53 54 55 61 62"/>
+    <InitialUnknown valueReference="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 50 51 52 53 54 55 60 62"/>
+    <InitialUnknown valueReference="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 56"/>
+    <InitialUnknown valueReference="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 57"/>
+    <InitialUnknown valueReference="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 57 60 61 65"/>
+    <InitialUnknown valueReference="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 56 60 61 66"/>
+    <InitialUnknown valueReference="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 50 53 56 57 60 61 62 63"/>
+    <InitialUnknown valueReference="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 49 50 52 53 55 56 62 63 64"/>
+    <InitialUnknown valueReference="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 63 64"/>
+    <InitialUnknown valueReference="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 48 57 65"/>
+    <InitialUnknown valueReference="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 56 66"/>
   </ModelStructure>
 </fmiModelDescription>

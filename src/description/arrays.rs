@@ -323,6 +323,8 @@ mod tests {
         static GENERIC: ModelInfo<()> = ModelInfo {
             model_identifier: "Generic",
             description: "A table with no helicopter in it",
+            fmi2: true,
+            co_simulation: true,
             model_exchange: false,
             sample_clock: None,
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },

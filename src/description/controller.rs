@@ -17,8 +17,12 @@ pub static INFO: ModelInfo = ModelInfo {
     model_identifier: "HelicopterController",
     description: "Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.): \
                   sampled-data design, one sample of computation delay, actuator limits, sensor noise",
+    fmi2: true,
+    co_simulation: true,
     model_exchange: false,
-    sample_clock: Some("sample_period"),
+    // Its FMI 3.0 edition is Co-Simulation only: Scheduled Execution is
+    // HelicopterControllerSE.fmu (`controller_se.rs`, which says why).
+    sample_clock: None,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
     units: &UNITS,
     array_descriptions: &ARRAY_DESCRIPTIONS,

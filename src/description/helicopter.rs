@@ -16,6 +16,8 @@ pub static INFO: ModelInfo = ModelInfo {
     model_identifier: "Helicopter",
     description: "Yamaha R-50 small-scale helicopter: 13-state linear model (Dharmayanda et al., \
                   Mettler's identified structure) with an LQR controller",
+    fmi2: true,
+    co_simulation: true,
     model_exchange: true,
     sample_clock: None,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },

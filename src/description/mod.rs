@@ -14,6 +14,7 @@
 pub mod arrays;
 pub mod clock;
 pub mod controller;
+pub mod controller_se;
 pub mod helicopter;
 pub mod parts;
 pub mod plant;
@@ -39,9 +40,11 @@ pub use vocabulary::{
 pub struct Description {
     pub variables: Variables,
     /// The `guid` attribute: a hash of the description itself, so it changes
-    /// exactly when the description does. `fmi2Instantiate` picks the model by it.
+    /// exactly when the description does. `fmi2Instantiate` picks the model by
+    /// it. Empty for an FMU that exists in FMI 3.0 only ([`ModelInfo::fmi2`]).
     pub guid: &'static str,
-    /// The generated `modelDescription.xml`, as packed into the `.fmu`.
+    /// The generated `modelDescription.xml`, as packed into the `.fmu`; empty
+    /// for an FMU that exists in FMI 3.0 only.
     pub xml: &'static str,
     /// The same FMU in FMI 3.0.
     pub fmi3: Fmi3Description,
@@ -79,6 +82,11 @@ impl Description {
 
     pub fn model_identifier(&self) -> &'static str {
         self.variables.info.model_identifier
+    }
+
+    /// Whether the FMU exists in FMI 2.0 (every FMU exists in FMI 3.0).
+    pub fn has_fmi2(&self) -> bool {
+        self.variables.info.fmi2
     }
 
     /// [`Fmi3Description::fmi3_variable`] of this FMU.
@@ -130,6 +138,13 @@ description!(
     controller,
     controller,
     "HelicopterController"
+);
+description!(
+    /// `HelicopterControllerSE.fmu` (FMI 3.0 only): the digital controller as a
+    /// Scheduled Execution partition.
+    controller_se,
+    controller_se,
+    "HelicopterControllerSE"
 );
 description!(
     /// `Turbulence.fmu`: Dryden gusts.

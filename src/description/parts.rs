@@ -198,10 +198,15 @@ pub fn gust_inputs(t: &mut Table) {
     }
 }
 
-/// The 13 states as outputs.
+/// The 13 states as outputs whose start values are the initial states
+/// (`initial = exact`, start 0 = trim): set before initialization ends, the
+/// state starts there (FMI 2.0.5 §2.2.7, FMI 3.0.2 §2.4.7.4).
 pub fn state_outputs(t: &mut Table) {
     for (k, state) in STATES.iter().enumerate() {
-        t.output(state.name, Binding::State(k)).with_unit(state.unit).with_description(state.description);
+        t.exact_output(state.name, 0.0, Binding::State(k)).with_unit(state.unit).with_description(format!(
+            "{} (its start value is the initial state, settable until initialization ends; 0: trim)",
+            state.description
+        ));
     }
 }
 

@@ -18,6 +18,8 @@ pub static INFO: ModelInfo = ModelInfo {
     model_identifier: "HelicopterPlant",
     description: "Yamaha R-50 small-scale helicopter, open-loop 13-state linear model (Dharmayanda et al., \
                   Mettler's identified structure), driven by the four controls and a gust",
+    fmi2: true,
+    co_simulation: true,
     model_exchange: true,
     sample_clock: None,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },
@@ -114,18 +116,16 @@ fn structure(table: &[Variable], v: &Variable) -> Structure {
     match v.binding {
         // An output that is a continuous state depends on that state only (in
         // Model Exchange it is a known; in Co-Simulation it moves only during
-        // fmi2DoStep: no input feeds through). At t0 it is 0 (trim).
-        Binding::State(k) => Structure {
-            output: Some(Dependencies::Only(state_reference(table, k))),
-            derivative: None,
-            initial: Some(Dependencies::Only(Vec::new())),
-        },
-        // der(x) = A x + B delta + E gust; at t0 (x = 0) the inputs and the plant choice.
+        // fmi2DoStep: no input feeds through). At t0 it is its start value
+        // (initial = exact): a known of Initialization Mode, no initial unknown.
+        Binding::State(k) => {
+            Structure { output: Some(Dependencies::Only(state_reference(table, k))), derivative: None, initial: None }
+        }
+        // der(x) = A x + B delta + E gust; at t0 the initial states (knowns
+        // there, initial = exact), the inputs of its row and the plant choice.
         Binding::Derivative(row) => {
             let dependencies = plant_derivative(table, row);
-            let initial = value_references_where(table, |k| {
-                plant(k) || (k.causality == Causality::Input && dependencies.contains(&k.value_reference))
-            });
+            let initial = value_references_where(table, |k| plant(k) || dependencies.contains(&k.value_reference));
             Structure {
                 derivative: Some(Dependencies::Only(dependencies)),
                 initial: Some(Dependencies::Only(initial)),

@@ -9,6 +9,8 @@ pub static INFO: ModelInfo = ModelInfo {
     model_identifier: "Turbulence",
     description: "Dryden turbulence (MIL-F-8785C / MIL-HDBK-1797, low altitude): gust velocities in body axes \
                   from altitude, airspeed and the wind at 20 ft, exact for any step size",
+    fmi2: true,
+    co_simulation: true,
     model_exchange: false,
     sample_clock: None,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20.0, step_size: 0.01 },

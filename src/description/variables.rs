@@ -133,6 +133,9 @@ pub struct Variable<B> {
     pub derivative_dependencies: Option<Dependencies>,
     /// `ModelStructure/InitialUnknowns` entry.
     pub initial_dependencies: Option<Dependencies>,
+    /// FMI 3.0: a clocked variable of the FMU's input clock (`clocks` attribute,
+    /// [`ModelInfo::sample_clock`]): set before and read after its activations.
+    pub clocked: bool,
 }
 
 /// Whom an unknown depends on, in `ModelStructure`.
@@ -186,12 +189,17 @@ pub struct ModelInfo<B: 'static> {
     /// `modelIdentifier`: the shared library's base name inside the `.fmu`.
     pub model_identifier: &'static str,
     pub description: &'static str,
-    /// Whether `<ModelExchange>` is offered beside `<CoSimulation>`.
+    /// Whether the FMU exists in FMI 2.0 too (false: an FMI 3.0 FMU only,
+    /// whose FMI 2.0 description and GUID are empty).
+    pub fmi2: bool,
+    /// Whether `<CoSimulation>` is offered.
+    pub co_simulation: bool,
+    /// Whether `<ModelExchange>` is offered.
     pub model_exchange: bool,
-    /// FMI 3.0 Scheduled Execution: the name of the parameter whose start
-    /// value is the interval of the FMU's input clock (`sample_period`), if
-    /// the FMU offers `<ScheduledExecution>` (`crate::description::clock`).
-    pub sample_clock: Option<&'static str>,
+    /// FMI 3.0 Scheduled Execution: the constant interval (s) of the FMU's
+    /// input clock, if the FMU offers `<ScheduledExecution>`
+    /// (`crate::description::clock`).
+    pub sample_clock: Option<f64>,
     pub default_experiment: DefaultExperiment,
     /// Every unit a variable may use (`UnitDefinitions` lists those used).
     pub units: &'static [Unit],
@@ -331,6 +339,7 @@ impl<B: Copy + PartialEq> Table<B> {
             output_dependencies: None,
             derivative_dependencies: None,
             initial_dependencies: None,
+            clocked: false,
         });
         self.0.last_mut().expect("just pushed")
     }
@@ -375,6 +384,31 @@ impl<B: Copy + PartialEq> Table<B> {
     pub fn output(&mut self, name: impl Into<String>, binding: B) -> &mut Variable<B> {
         let kind = (Causality::Output, Variability::Continuous, Some(Initial::Calculated));
         self.push(name.into(), kind, ValueType::Real, binding)
+    }
+
+    /// Continuous Real output whose start value is exact (FMI 2.0 §2.2.7, FMI
+    /// 3.0 §2.4.7.4: settable in Instantiated and Initialization Mode, the
+    /// variable's value when initialization ends): a state that starts where
+    /// the importer says.
+    pub fn exact_output(&mut self, name: impl Into<String>, start: f64, binding: B) -> &mut Variable<B> {
+        let kind = (Causality::Output, Variability::Continuous, Some(Initial::Exact));
+        self.push(name.into(), kind, ValueType::Real, binding).with_start(Start::Real(start))
+    }
+
+    /// FMI 3.0 clocked Real input of the input clock: discrete, start 0.
+    pub fn clocked_input(&mut self, name: impl Into<String>, binding: B) -> &mut Variable<B> {
+        let kind = (Causality::Input, Variability::Discrete, None);
+        let v = self.push(name.into(), kind, ValueType::Real, binding).with_start(Start::Real(0.0));
+        v.clocked = true;
+        v
+    }
+
+    /// FMI 3.0 clocked Real output of the input clock: discrete, calculated.
+    pub fn clocked_output(&mut self, name: impl Into<String>, binding: B) -> &mut Variable<B> {
+        let kind = (Causality::Output, Variability::Discrete, Some(Initial::Calculated));
+        let v = self.push(name.into(), kind, ValueType::Real, binding);
+        v.clocked = true;
+        v
     }
 
     /// Discrete Integer output, calculated by the runtime during initialization.
@@ -434,6 +468,12 @@ impl<B> Variable<B> {
 
     pub fn with_description(&mut self, description: impl Into<String>) -> &mut Self {
         self.description = description.into();
+        self
+    }
+
+    /// Makes the variable a clocked variable of the FMU's input clock (FMI 3.0).
+    pub fn clocked(&mut self) -> &mut Self {
+        self.clocked = true;
         self
     }
 }

@@ -55,7 +55,9 @@ fn render<B: Copy + PartialEq>(table: &Variables<B>, instantiation_token: &str, 
             if info.model_exchange {
                 write_model_exchange(w, info.model_identifier)?;
             }
-            write_co_simulation(w, info.model_identifier)?;
+            if info.co_simulation {
+                write_co_simulation(w, info.model_identifier)?;
+            }
             if clock.is_some() {
                 write_scheduled_execution(w, info.model_identifier)?;
             }
@@ -122,10 +124,13 @@ fn write_scheduled_execution(w: &mut XmlWriter, model_identifier: &str) -> io::R
     Ok(())
 }
 
-/// The input clock, after the variables of the FMI 2.0 table.
+/// The input clock, after the variables of the table (§2.4.7.5: a time-based
+/// periodic input clock of constant interval, with the `priority` Scheduled
+/// Execution requires of input clocks).
 fn write_clock(w: &mut XmlWriter, clock: &Fmi3Clock) -> io::Result<()> {
     let value_reference = clock.value_reference.to_string();
     let interval = real(clock.interval);
+    let priority = clock.priority.to_string();
     w.create_element("Clock")
         .with_attribute(("name", clock.name))
         .with_attribute(("valueReference", value_reference.as_str()))
@@ -134,6 +139,7 @@ fn write_clock(w: &mut XmlWriter, clock: &Fmi3Clock) -> io::Result<()> {
         .with_attribute(("variability", "discrete"))
         .with_attribute(("intervalVariability", "constant"))
         .with_attribute(("intervalDecimal", interval.as_str()))
+        .with_attribute(("priority", priority.as_str()))
         .write_empty()?;
     Ok(())
 }
@@ -197,7 +203,7 @@ fn write_model_variables<B: Copy + PartialEq>(
     let owners = owners(table, variables);
     w.create_element("ModelVariables").write_inner_content(|w| {
         for v in variables {
-            write_variable(w, table, &owners, v)?;
+            write_variable(w, table, &owners, clock, v)?;
         }
         if let Some(clock) = clock {
             write_clock(w, clock)?;
@@ -232,6 +238,7 @@ fn write_variable<B: Copy + PartialEq>(
     w: &mut XmlWriter,
     table: &Variables<B>,
     owners: &[u32],
+    clock: Option<&Fmi3Clock>,
     v: &Fmi3Variable,
 ) -> io::Result<()> {
     let elements: Vec<&Variable<B>> = v.elements.iter().filter_map(|&vr| table.by_value_reference(vr)).collect();
@@ -251,6 +258,10 @@ fn write_variable<B: Copy + PartialEq>(
     ];
     if let Some(i) = head.initial {
         attributes.push(("initial", initial(i).to_string()));
+    }
+    // A clocked variable of the input clock (§2.4.7.4 `clocks`).
+    if let Some(clock) = clock.filter(|_| head.clocked) {
+        attributes.push(("clocks", clock.value_reference.to_string()));
     }
     if let Some(ty) = declared_type {
         attributes.push(("declaredType", ty.to_string()));
@@ -319,6 +330,7 @@ fn write_model_structure<B: Copy + PartialEq>(
     variables: &[Fmi3Variable],
 ) -> io::Result<()> {
     let owners = owners(table, variables);
+    let clock = sample_clock(table);
     let lists: [(&str, DependenciesOf<B>); 3] = [
         ("Output", |v| v.output_dependencies.as_ref().filter(|_| v.causality == Causality::Output)),
         ("ContinuousStateDerivative", |v| v.derivative_dependencies.as_ref().filter(|_| v.derivative_of.is_some())),
@@ -333,7 +345,15 @@ fn write_model_structure<B: Copy + PartialEq>(
                 let Some(per_element) = per_element else { continue };
                 let element =
                     w.create_element(tag).with_attribute(("valueReference", v.value_reference.to_string().as_str()));
-                match merged_dependencies(&per_element, &owners) {
+                let mut merged = merged_dependencies(&per_element, &owners);
+                // §2.4.8: "all dependencies must be listed, also the
+                // dependencies of clocked variables on their clocks".
+                if let (Some(list), Some(clock), "Output") = (merged.as_mut(), &clock, tag) {
+                    if elements.iter().any(|e| e.clocked) {
+                        list.push(clock.value_reference);
+                    }
+                }
+                match merged {
                     // An absent attribute means "depends on all knowns".
                     None => element.write_empty()?,
                     Some(list) => {

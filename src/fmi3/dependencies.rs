@@ -1,6 +1,7 @@
 //! `fmi3GetNumberOfVariableDependencies` / `fmi3GetVariableDependencies`:
 //! the dependencies the FMU's `ModelStructure` declares (`Output`,
-//! `ContinuousStateDerivative`), element by element, at run time.
+//! `ContinuousStateDerivative`), element by element, at run time; a clocked
+//! output's include its clock.
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
@@ -56,6 +57,12 @@ fn dependencies_of(i: &dyn AnyInstance, vr: u32) -> CallResult<Vec<Dependency>> 
             if let Some((owner, index)) = position(independent) {
                 result.push((element_index, owner, index));
             }
+        }
+        // A clocked output depends on its clock (§2.4.8: "all dependencies
+        // must be listed, also the dependencies of clocked variables on their
+        // clocks"), as `ModelStructure` says.
+        if let Some(clock) = description.fmi3.clock.as_ref().filter(|_| v.clocked) {
+            result.push((element_index, clock.value_reference, 0));
         }
     }
     Ok(result)

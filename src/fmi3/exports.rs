@@ -107,6 +107,12 @@ pub(super) unsafe fn instantiate(
                 description.model_identifier()
             ));
         }
+        if options.interface == Interface::CoSimulation && !description.info().co_simulation {
+            return refuse(format!(
+                "{} offers no Co-Simulation (its modelDescription.xml has no <CoSimulation>)",
+                description.model_identifier()
+            ));
+        }
         if options.interface == Interface::ScheduledExecution && description.fmi3.clock.is_none() {
             return refuse(format!(
                 "{} offers no Scheduled Execution (its modelDescription.xml has no <ScheduledExecution>)",

@@ -1,20 +1,18 @@
-//! Scheduled Execution (FMI 3.0, chapter 5): `HelicopterController` offers
-//! its sample as a time-based input clock; the importer's scheduler calls
-//! `fmi3ActivateModelPartition` at each tick ([`crate::fmu::scheduled`]).
-//! In Co-Simulation the same FMU samples by itself and the clock is not
-//! used: the clock functions answer in Scheduled Execution only.
+//! Scheduled Execution (FMI 3.0.2, chapter 5): `HelicopterControllerSE`
+//! offers its sample as a time-based input clock; the importer's scheduler
+//! calls `fmi3ActivateModelPartition` at each tick ([`crate::fmu::scheduled`]),
+//! and may query the clock's constant interval and shift in Initialization
+//! Mode. `fmi3GetClock` and `fmi3SetClock` are refused with the reason
+//! (no FMU here has a clock they could act on).
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
 use super::exports::{call, instantiate};
 use super::types::*;
 use crate::c_abi::{input_slice, output_slice};
-use crate::fmu::component::AnyInstance;
-use crate::fmu::instance::{allowed, CallError, CallResult, Interface, Options};
+use crate::fmu::instance::{Interface, Options};
+use crate::fmu::scheduled::IntervalQualifier;
 use crate::fmu::Edition;
-
-/// `fmi3IntervalUnchanged`: a constant interval never changes.
-const INTERVAL_UNCHANGED: i32 = 1;
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3InstantiateScheduledExecution(
@@ -62,26 +60,6 @@ pub unsafe extern "C" fn fmi3ActivateModelPartition(
     }
 }
 
-/// The clock functions' common check: a Scheduled Execution instance and
-/// value references of its clock.
-fn clocks(i: &dyn AnyInstance, function: &str, vrs: &[u32]) -> CallResult<f64> {
-    if i.options().interface != Interface::ScheduledExecution {
-        return Err(CallError::error(format!(
-            "fmi3{function}: the sample clock is used in Scheduled Execution only; in {} the FMU samples by itself",
-            i.options().interface.name()
-        )));
-    }
-    i.require(function, allowed::GET)?;
-    let clock = i.description().fmi3.clock.as_ref().ok_or_else(|| CallError::error("this FMU has no clocks"))?;
-    if let Some(&other) = vrs.iter().find(|&&vr| vr != clock.value_reference) {
-        return Err(CallError::error(format!(
-            "value reference {other} is not a clock (the clock \"{}\" has value reference {})",
-            clock.name, clock.value_reference
-        )));
-    }
-    Ok(clock.interval)
-}
-
 #[no_mangle]
 pub unsafe extern "C" fn fmi3GetIntervalDecimal(
     instance: Fmi3Instance,
@@ -93,10 +71,30 @@ pub unsafe extern "C" fn fmi3GetIntervalDecimal(
     unsafe {
         call(instance, "fmi3GetIntervalDecimal", |i| {
             let vrs = input_slice(vrs, n, "valueReferences")?;
-            let interval = clocks(i, "GetIntervalDecimal", vrs)?;
-            output_slice(intervals, n, "intervals")?.fill(interval);
-            output_slice(qualifiers, n, "qualifiers")?.fill(INTERVAL_UNCHANGED);
+            let intervals = output_slice(intervals, n, "intervals")?;
+            let qualifiers = output_slice(qualifiers, n, "qualifiers")?;
+            let mut reported = vec![IntervalQualifier::Unchanged; n];
+            i.get_interval_decimal(vrs, intervals, &mut reported)?;
+            for (slot, qualifier) in qualifiers.iter_mut().zip(reported) {
+                *slot = qualifier as i32;
+            }
             Ok(())
+        })
+    }
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi3GetShiftDecimal(
+    instance: Fmi3Instance,
+    vrs: *const Fmi3ValueReference,
+    n: usize,
+    shifts: *mut Fmi3Float64,
+) -> Status {
+    unsafe {
+        call(instance, "fmi3GetShiftDecimal", |i| {
+            let vrs = input_slice(vrs, n, "valueReferences")?;
+            let shifts = output_slice(shifts, n, "shifts")?;
+            i.get_shift_decimal(vrs, shifts)
         })
     }
 }
@@ -110,10 +108,8 @@ pub unsafe extern "C" fn fmi3GetClock(
 ) -> Status {
     unsafe {
         call(instance, "fmi3GetClock", |i| {
-            clocks(i, "GetClock", input_slice(vrs, n, "valueReferences")?)?;
-            Err(CallError::error(
-                "the sample clock is an input clock: the scheduler activates it with fmi3ActivateModelPartition, and it is not read",
-            ))
+            let vrs = input_slice(vrs, n, "valueReferences")?;
+            Err(i.refuse_clock_access("GetClock", vrs))
         })
     }
 }
@@ -127,10 +123,8 @@ pub unsafe extern "C" fn fmi3SetClock(
 ) -> Status {
     unsafe {
         call(instance, "fmi3SetClock", |i| {
-            clocks(i, "SetClock", input_slice(vrs, n, "valueReferences")?)?;
-            Err(CallError::error(
-                "in Scheduled Execution an input clock ticks through fmi3ActivateModelPartition, not fmi3SetClock",
-            ))
+            let vrs = input_slice(vrs, n, "valueReferences")?;
+            Err(i.refuse_clock_access("SetClock", vrs))
         })
     }
 }

@@ -8,7 +8,7 @@ use super::exports::call;
 use super::types::*;
 use crate::c_abi::{input_slice, out, output_slice};
 use crate::fmu::component::AnyInstance;
-use crate::fmu::instance::{allowed, CallResult, Interface};
+use crate::fmu::instance::{allowed, CallError, CallResult, Interface};
 
 // ---------------------------------------------------------------- event mode (both interfaces)
 
@@ -48,6 +48,14 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: Fmi3Instance) -> Status {
     unsafe {
         call(instance, "fmi3EvaluateDiscreteStates", |i| {
+            // Scheduled Execution has no Event Mode: Clock Activation Mode
+            // (FMI 3.0.2 §5.2.1) does not list the call.
+            if i.options().interface == Interface::ScheduledExecution {
+                return Err(CallError::error(
+                    "fmi3EvaluateDiscreteStates is not allowed in Scheduled Execution (FMI 3.0.2 §5.2.1: Clock \
+                     Activation Mode does not list it; the partition computes in fmi3ActivateModelPartition)",
+                ));
+            }
             i.require("EvaluateDiscreteStates", allowed::EVALUATE_DISCRETE_STATES)
         })
     }

@@ -5,10 +5,11 @@
 //! Functions are named by their FMI 2.0 name without the prefix, except the
 //! typed get/set calls, which take the caller's name (`GetReal`, `GetFloat64`).
 
-use super::instance::{allowed, CallResult, Instance, Interface, Options, Phase, StepOutcome};
+use super::instance::{allowed, CallError, CallResult, Instance, Interface, Options, Phase, StepOutcome};
 use super::logging::Logger;
 use super::model::{Model, Value};
 use super::model_exchange::EventInfo;
+use super::scheduled::IntervalQualifier;
 use super::state::{self, StateHandle};
 use super::values::{no_variables_of, Family};
 use crate::description::Description;
@@ -70,6 +71,17 @@ pub trait AnyInstance: Send {
     fn enter_step_mode(&mut self) -> CallResult;
     /// FMI 3.0 Scheduled Execution: one tick of the clock `clock` at `time`.
     fn activate_model_partition(&mut self, clock: u32, time: f64) -> CallResult;
+    /// FMI 3.0 `fmi3GetIntervalDecimal` of the input clock.
+    fn get_interval_decimal(
+        &mut self,
+        vrs: &[u32],
+        intervals: &mut [f64],
+        qualifiers: &mut [IntervalQualifier],
+    ) -> CallResult;
+    /// FMI 3.0 `fmi3GetShiftDecimal` of the input clock.
+    fn get_shift_decimal(&mut self, vrs: &[u32], shifts: &mut [f64]) -> CallResult;
+    /// Why `fmi3GetClock` / `fmi3SetClock` (`function` without the prefix) is refused.
+    fn refuse_clock_access(&self, function: &str, vrs: &[u32]) -> CallError;
 
     fn enter_event_mode(&mut self) -> CallResult;
     fn new_discrete_states(&mut self) -> CallResult<EventInfo>;
@@ -216,6 +228,20 @@ impl<M: Model> AnyInstance for Instance<M> {
     }
     fn activate_model_partition(&mut self, clock: u32, time: f64) -> CallResult {
         Instance::activate_model_partition(self, clock, time)
+    }
+    fn get_interval_decimal(
+        &mut self,
+        vrs: &[u32],
+        intervals: &mut [f64],
+        qualifiers: &mut [IntervalQualifier],
+    ) -> CallResult {
+        Instance::get_interval_decimal(self, vrs, intervals, qualifiers)
+    }
+    fn get_shift_decimal(&mut self, vrs: &[u32], shifts: &mut [f64]) -> CallResult {
+        Instance::get_shift_decimal(self, vrs, shifts)
+    }
+    fn refuse_clock_access(&self, function: &str, vrs: &[u32]) -> CallError {
+        Instance::refuse_clock_access(self, function, vrs)
     }
 
     fn enter_event_mode(&mut self) -> CallResult {

@@ -14,7 +14,7 @@ use super::model::{Model, Value};
 use super::state::{SavedState, StateStore};
 use super::{Edition, Status};
 use crate::control::discretize::same_step;
-use crate::description::Causality;
+use crate::description::{Causality, Initial};
 
 /// Which interface an instance was instantiated for (`fmi2Type`; FMI 3.0's
 /// three `fmi3Instantiate*` functions).
@@ -280,6 +280,10 @@ pub struct Instance<M: Model> {
     /// The FMU states handed out by `fmi2GetFMUstate` / `fmi2DeSerializeFMUstate`
     /// (FMI 3.0: `fmi3GetFMUState` / `fmi3DeserializeFMUState`).
     pub(super) states: StateStore<SavedState<M>>,
+    /// Scheduled Execution: whether `fmi3GetIntervalDecimal` has reported the
+    /// clock's interval (then qualified `fmi3IntervalChanged`) since the
+    /// instance was made or reset.
+    pub(super) interval_reported: bool,
 }
 
 /// The parameters and inputs as the variable table's start values give them.
@@ -297,6 +301,10 @@ pub fn start_values<M: Model>() -> (M::Parameters, M::Inputs) {
         let _ = match variable.causality {
             Causality::Parameter => M::store_parameter(&mut parameters, variable, value),
             Causality::Input => M::store_input(&mut inputs, variable, value),
+            // An output's exact start value (an initial state) is set as a parameter is.
+            Causality::Output if variable.initial == Some(Initial::Exact) => {
+                M::store_parameter(&mut parameters, variable, value)
+            }
             _ => continue,
         };
     }
@@ -316,6 +324,7 @@ impl<M: Model> Instance<M> {
             inputs,
             model: None,
             states: StateStore::default(),
+            interval_reported: false,
         }
     }
 
@@ -408,9 +417,6 @@ impl<M: Model> Instance<M> {
     /// Exchange, step complete in Co-Simulation.
     pub fn exit_initialization_mode(&mut self) -> CallResult {
         self.require("ExitInitializationMode", allowed::EXIT_INITIALIZATION)?;
-        if self.options.interface == Interface::ScheduledExecution {
-            self.check_clock_interval()?;
-        }
         self.model()?;
         self.phase = match self.options.interface {
             Interface::ModelExchange => Phase::EventMode,
@@ -525,6 +531,7 @@ impl<M: Model> Instance<M> {
         self.stop_time = None;
         (self.parameters, self.inputs) = start_values::<M>();
         self.model = None;
+        self.interval_reported = false;
         self.logger.log(Status::Ok, || "reset to the start values".into());
         Ok(())
     }

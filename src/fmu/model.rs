@@ -66,6 +66,8 @@ pub trait Model: Sized + Clone + Send + 'static {
 
     /// Checks `value` for the parameter `variable` and stores it (the FMI
     /// layer has checked finiteness, `min`/`max` and enumeration items).
+    /// Also the start value of an output with `initial = exact` (an initial
+    /// state), which is fixed before the model starts as a parameter is.
     fn store_parameter(parameters: &mut Self::Parameters, variable: &Variable, value: Value) -> ModelResult;
 
     /// Checks `value` for the input `variable` and stores it.
@@ -179,6 +181,21 @@ pub trait Model: Sized + Clone + Send + 'static {
     fn check_savable(&self) -> ModelResult {
         Ok(())
     }
+
+    // ------------------------------------------------------- Scheduled Execution
+    // Defaults for a model without a sample clock (the FMI layer refuses
+    // Scheduled Execution unless the description declares one).
+
+    /// Whether the sample at the current time is still open: inputs set now
+    /// count for it (after initialization, until the tick at the start time
+    /// is activated).
+    fn sample_open(&self) -> bool {
+        false
+    }
+
+    /// Closes the sample at the current time: inputs set from now on count
+    /// for the next one (`fmi3ActivateModelPartition`, after its sample).
+    fn close_sample(&mut self) {}
 
     /// `∂ unknown / ∂ known` in Model Exchange, where the unknowns include the
     /// state derivatives and the knowns the continuous states (the FMI layer

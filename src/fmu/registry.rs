@@ -47,15 +47,24 @@ pub fn identity(description: &Description, edition: Edition) -> &'static str {
     }
 }
 
+/// Whether `description`'s FMU exists in `edition` (some exist in FMI 3.0 only).
+pub fn offers(description: &Description, edition: Edition) -> bool {
+    edition == Edition::Fmi3 || description.has_fmi2()
+}
+
+/// The FMUs of `registry` that exist in `edition`.
+pub fn in_edition(registry: Registry, edition: Edition) -> impl Iterator<Item = Entry> {
+    registry.iter().copied().filter(move |entry| offers(entry.description(), edition))
+}
+
 /// The FMU whose identity in `edition` is `identity`.
 pub fn find(registry: Registry, edition: Edition, wanted: &str) -> Option<Entry> {
-    registry.iter().copied().find(|entry| identity(entry.description(), edition) == wanted)
+    in_edition(registry, edition).find(|entry| identity(entry.description(), edition) == wanted)
 }
 
 /// `"Helicopter {…}, …"`: what a refused identity is compared with.
 pub fn identities(registry: Registry, edition: Edition) -> String {
-    let list: Vec<String> = registry
-        .iter()
+    let list: Vec<String> = in_edition(registry, edition)
         .map(|e| format!("{} {}", e.description().model_identifier(), identity(e.description(), edition)))
         .collect();
     list.join(", ")

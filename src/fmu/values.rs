@@ -1,10 +1,10 @@
 //! `fmi2Get*` / `fmi2Set*` dispatch: from a value reference through the
 //! model's one variable table to its parameters, inputs or running model.
 
-use super::instance::{allowed, CallError, CallResult, Instance, Phase};
+use super::instance::{allowed, CallError, CallResult, Instance, Interface, Phase};
 use super::model::{Model, Value};
 use super::Edition;
-use crate::description::{Causality, ValueType, Variable, Variables};
+use crate::description::{Causality, Initial, ValueType, Variable, Variables};
 
 /// The base type family of `fmi2Get*` / `fmi2Set*` a call belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -143,9 +143,10 @@ impl<M: Model> Instance<M> {
         // Inputs alone (the per-step case) are staged without copying the parameters.
         let mut inputs = self.inputs;
         let mut parameters: Option<M::Parameters> = None;
+        let mut states: Option<Vec<f64>> = None;
         for (&vr, value) in vrs.iter().zip(values) {
             let variable = variable(table, vr, family)?;
-            self.check_settable(variable)?;
+            let target = self.settable(variable)?;
             if self.phase == Phase::ContinuousTimeMode && family != Family::Real {
                 // FMI 3.0 only (FMI 2.0 refused the call above): continuous inputs alone.
                 return Err(CallError::error(format!(
@@ -154,14 +155,29 @@ impl<M: Model> Instance<M> {
                 )));
             }
             check_value(variable, value)?;
-            if variable.causality == Causality::Parameter {
-                let parameters = parameters.get_or_insert_with(|| self.parameters.clone());
-                M::store_parameter(parameters, variable, value)?;
-            } else {
-                M::store_input(&mut inputs, variable, value)?;
+            match (target, value) {
+                (Target::Start, _) => {
+                    let parameters = parameters.get_or_insert_with(|| self.parameters.clone());
+                    M::store_parameter(parameters, variable, value)?;
+                }
+                (Target::Input, _) => M::store_input(&mut inputs, variable, value)?,
+                (Target::ContinuousState(k), Value::Real(x)) => {
+                    let states = match states.as_mut() {
+                        Some(states) => states,
+                        None => states.insert(self.current_continuous_states()?),
+                    };
+                    states[k] = x;
+                }
+                (Target::ContinuousState(_), _) => {
+                    return Err(CallError::error(format!("internal error: {} is not Real", variable.name)));
+                }
             }
         }
         if let Some(model) = self.model.as_mut() {
+            if let Some(x) = &states {
+                // As fmi3SetContinuousStates would: nothing else changes.
+                model.set_continuous_states(x)?;
+            }
             if inputs != self.inputs {
                 model.set_inputs(&inputs)?;
             }
@@ -176,20 +192,66 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// Whether `variable` may be set now (FMI 2.0, sections 3.2.3 and 4.2.4:
-    /// parameters with variability fixed until the end of initialization,
-    /// inputs always).
-    fn check_settable(&self, variable: &Variable) -> CallResult {
+    /// The running model's continuous states (Model Exchange).
+    fn current_continuous_states(&mut self) -> CallResult<Vec<f64>> {
+        let mut x = vec![0.0; M::description().variables.n_continuous_states()];
+        self.running_model()?.continuous_states(&mut x)?;
+        Ok(x)
+    }
+
+    /// Whether `variable` may be set now, and what setting it changes (FMI
+    /// 2.0.5 §2.2.7 and the tables of §3.2.3 and §4.2.4; FMI 3.0.2 §2.3 and
+    /// §3.2.1, each state's "Allowed Function Calls"):
+    ///
+    /// - inputs always (the FMU is lenient in Instantiated);
+    /// - parameters (all fixed) and the exact start values of outputs (the
+    ///   initial states) in Instantiated and Initialization Mode;
+    /// - in Model Exchange after initialization, a continuous state (a state
+    ///   output) in Continuous-Time Mode (FMI 2.0.5 §3.2.3 note 5, FMI 3.0.2
+    ///   §3.2.1: "and continuous-time states") and, FMI 3.0, in Event Mode
+    ///   (§2.3.5: "continuous-time states with reinit = false"; these declare
+    ///   no `reinit`, which defaults to false): it sets that state, as
+    ///   `fmi2SetContinuousStates` / `fmi3SetContinuousStates` would.
+    fn settable(&self, variable: &Variable) -> CallResult<Target> {
+        let before_start = matches!(self.phase, Phase::Instantiated | Phase::InitializationMode);
+        let exact_output = variable.causality == Causality::Output && variable.initial == Some(Initial::Exact);
         match variable.causality {
-            Causality::Input => Ok(()),
-            Causality::Parameter if matches!(self.phase, Phase::Instantiated | Phase::InitializationMode) => Ok(()),
-            Causality::Parameter => Err(CallError::error(format!(
-                "{} is a fixed parameter: it can be set only before {} (state is \"{}\")",
-                variable.name,
-                self.options.edition.function("ExitInitializationMode"),
-                self.options.phase_name(self.phase)
-            ))),
-            other => Err(CallError::error(format!(
+            Causality::Input => return Ok(Target::Input),
+            Causality::Parameter if before_start => return Ok(Target::Start),
+            Causality::Output if exact_output && before_start => return Ok(Target::Start),
+            _ => {}
+        }
+        let state = self.continuous_state_index(variable);
+        if let Some(k) = state {
+            let state_settable = match (self.phase, self.options.edition) {
+                (Phase::ContinuousTimeMode, _) => true,
+                (Phase::EventMode, Edition::Fmi3) => true,
+                _ => false,
+            };
+            if state_settable {
+                return Ok(Target::ContinuousState(k));
+            }
+        }
+        let ends = self.options.edition.function("ExitInitializationMode");
+        let phase = self.options.phase_name(self.phase);
+        Err(CallError::error(match variable.causality {
+            Causality::Parameter => format!(
+                "{} is a fixed parameter: it can be set only before {ends} (state is \"{phase}\")",
+                variable.name
+            ),
+            Causality::Output if exact_output => {
+                let also = match (state, self.options.edition) {
+                    (Some(_), Edition::Fmi2) => ", and as a continuous state in continuous-time mode",
+                    (Some(_), Edition::Fmi3) => ", and as a continuous state in Event and Continuous-Time Mode",
+                    (None, _) => "",
+                };
+                format!(
+                    "{} is an output whose start value (initial = exact) is the initial state: it can be set only \
+                     before {ends}{also} (state is \"{phase}\")",
+                    variable.name
+                )
+            }
+            other => format!(
                 "{} is {}: it cannot be set",
                 variable.name,
                 match other {
@@ -198,7 +260,31 @@ impl<M: Model> Instance<M> {
                     Causality::Local => "a local variable",
                     _ => "the independent variable",
                 }
-            ))),
-        }
+            ),
+        }))
     }
+
+    /// The position of `variable` among the continuous states of a Model
+    /// Exchange instance (the order of the `der()` variables), if it is one.
+    fn continuous_state_index(&self, variable: &Variable) -> Option<usize> {
+        if self.options.interface != Interface::ModelExchange {
+            return None;
+        }
+        M::description()
+            .variables
+            .all()
+            .iter()
+            .filter_map(|v| v.derivative_of)
+            .position(|state| state == variable.value_reference)
+    }
+}
+
+/// What setting a variable changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Target {
+    /// A parameter or an exact start value: the model is built from it.
+    Start,
+    Input,
+    /// Model Exchange: continuous state `k`.
+    ContinuousState(usize),
 }

@@ -153,6 +153,8 @@ impl<T: Simulated> Model for SimulationModel<T> {
             }
             Binding::Scale(k) => config.plant_scales[k] = scale(value, variable)?,
             Binding::DesignScale(k) => config.design_scales[k] = scale(value, variable)?,
+            // The start value of a state output (initial = exact): the initial state.
+            Binding::State(k) => config.initial_state[k] = real(value, variable)?,
             _ => return store_digital_parameter(config, variable, value),
         }
         Ok(())
@@ -187,6 +189,7 @@ impl<T: Simulated> Model for SimulationModel<T> {
             Binding::MeasuredState(k) => Value::Real(inputs.measured[k]),
             Binding::Scale(k) => Value::Real(c.plant_scales[k]),
             Binding::DesignScale(k) => Value::Real(c.design_scales[k]),
+            Binding::State(k) => Value::Real(c.initial_state[k]),
             _ => return load_digital_parameter(c, variable),
         })
     }
@@ -310,7 +313,8 @@ impl<T: Simulated> Model for SimulationModel<T> {
             config: config.clone(),
             dynamic: DynamicState {
                 time: start_time,
-                x: [0.0; 13],
+                // As a start would leave it (`Simulation::new`).
+                x: if config.plant_outside { [0.0; 13] } else { config.initial_state },
                 inputs: *inputs,
                 noise_rng: Pcg32 { state: 0, increment: 1 },
                 noise_sample_index: 0,
@@ -407,6 +411,14 @@ impl<T: Simulated> Model for SimulationModel<T> {
 
     fn check_savable(&self) -> ModelResult {
         self.sim.exchange_state_is_savable().map_err(|e| e.to_string())
+    }
+
+    fn sample_open(&self) -> bool {
+        self.sim.digital().is_some_and(|d| d.state().at_sample)
+    }
+
+    fn close_sample(&mut self) {
+        self.sim.close_sample();
     }
 
     /// The exact Jacobian of `x' = A x + B δ + E g` and of the outputs, with

@@ -98,6 +98,9 @@ pub struct Config {
     /// Uncertainty scales of the plant the controller is designed on
     /// (`design_scale_<Table 3 name>`).
     pub design_scales: Scales,
+    /// The states at the start time (the start values of the state outputs,
+    /// `initial = exact`; zero: trim). Unused when the plant is outside.
+    pub initial_state: [f64; N_STATES],
 }
 
 impl Config {
@@ -139,6 +142,7 @@ impl Default for Config {
             plant_outside: false,
             plant_scales: NOMINAL,
             design_scales: NOMINAL,
+            initial_state: [0.0; N_STATES],
         }
     }
 }
@@ -217,6 +221,12 @@ impl Config {
                     STATES[k].name
                 )));
             }
+        }
+        if let Some(k) = self.initial_state.iter().position(|x| !x.is_finite()) {
+            return Err(InvalidParameter(format!(
+                "the initial state {} = {}: must be finite",
+                STATES[k].name, self.initial_state[k]
+            )));
         }
         scales::check(&self.plant_scales, "scale_").map_err(InvalidParameter)?;
         scales::check(&self.design_scales, "design_scale_").map_err(InvalidParameter)?;

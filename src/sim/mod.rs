@@ -121,7 +121,9 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Designs the controller for `config` and starts at rest (`x = 0`) at `start_time`.
+    /// Designs the controller for `config` and starts at `start_time` from
+    /// its initial state (`Config::initial_state`; the measured inputs when
+    /// the plant is outside).
     pub fn new(config: Config, start_time: f64) -> Result<Self, SimError> {
         config.validate().map_err(SimError::InvalidParameter)?;
         if !start_time.is_finite() {
@@ -170,6 +172,7 @@ impl Simulation {
         let noise = MeasurementNoise::new(config.noise_std, config.noise_period, config.noise_seed, start_time);
         let noise_active = noise.is_active();
         let noise_splits = config.controller_enabled && !config.is_digital() && noise_active;
+        let x = if config.plant_outside { StateVector::zeros() } else { StateVector::from(config.initial_state) };
         let event_period = match (&digital, noise_splits) {
             (Some(_), _) => config.sample_period,
             (None, true) => config.noise_period,
@@ -184,7 +187,7 @@ impl Simulation {
             steady_state,
             cache: DiscretizationCache::default(),
             time: start_time,
-            x: StateVector::zeros(),
+            x,
             inputs: Inputs::default(),
             noise,
             noise_splits,
@@ -507,6 +510,15 @@ impl Simulation {
         let limits = self.config.actuator_limits.then_some(&self.config.delta_max);
         if let Some(digital) = self.digital.as_mut().filter(|d| d.state.at_sample) {
             digital.state.command = digital.command(&y, limits).into();
+        }
+    }
+
+    /// Ends the digital controller's sample at the current time: inputs set
+    /// from now on no longer recompute its command, they are measured at the
+    /// next sample (Scheduled Execution, after an activation).
+    pub fn close_sample(&mut self) {
+        if let Some(digital) = self.digital.as_mut() {
+            digital.state.at_sample = false;
         }
     }
 

@@ -159,6 +159,7 @@ pub fn write_config(w: &mut Writer, c: &Config) {
     w.bool(c.plant_outside);
     w.f64s(&c.plant_scales);
     w.f64s(&c.design_scales);
+    w.f64s(&c.initial_state);
 }
 
 /// The inverse of [`write_config`], validated.
@@ -183,6 +184,7 @@ pub fn read_config(r: &mut Reader) -> Result<Config, DecodeError> {
         plant_outside: r.bool("plant outside")?,
         plant_scales: r.f64s()?,
         design_scales: r.f64s()?,
+        initial_state: r.f64s()?,
     };
     config.validate().map_err(|e| DecodeError(format!("serialized state holds an invalid parameter: {e}")))?;
     Ok(config)

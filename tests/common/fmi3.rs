@@ -1,7 +1,7 @@
 //! What the FMI 3.0 test binaries share (`#[path = "common/fmi3.rs"] mod fmi3;`):
 //! an instance made through the C ABI with a logger that records what the FMU
 //! says, the kinds of instance each FMU offers (Co-Simulation without and with
-//! event mode, Model Exchange), its whole serialised state (a refused call must
+//! event mode, Model Exchange, Scheduled Execution), its whole serialised state (a refused call must
 //! leave it byte for byte), and FMI 3.0 variables (scalars and whole arrays) by
 //! causality and type.
 #![allow(dead_code)]
@@ -42,21 +42,35 @@ pub enum Kind {
     CoSimulationWithEvents,
     /// `fmi3InstantiateModelExchange`.
     ModelExchange,
+    /// `fmi3InstantiateScheduledExecution` (HelicopterControllerSE).
+    ScheduledExecution,
 }
 
 impl Kind {
     pub fn is_co_simulation(self) -> bool {
-        self != Kind::ModelExchange
+        matches!(self, Kind::CoSimulation | Kind::CoSimulationWithEvents)
     }
 }
 
-/// The kinds of instance `d` offers (Model Exchange where `<ModelExchange>` is declared).
+/// The kinds of instance `d` offers: Co-Simulation (without and with event
+/// mode), Model Exchange and Scheduled Execution where each is declared.
 pub fn kinds(d: &Description) -> Vec<Kind> {
-    let mut kinds = vec![Kind::CoSimulation, Kind::CoSimulationWithEvents];
+    let mut kinds = Vec::new();
+    if d.info().co_simulation {
+        kinds.extend([Kind::CoSimulation, Kind::CoSimulationWithEvents]);
+    }
     if d.info().model_exchange {
         kinds.push(Kind::ModelExchange);
     }
+    if d.fmi3.clock.is_some() {
+        kinds.push(Kind::ScheduledExecution);
+    }
     kinds
+}
+
+/// Every FMU of FMI 3.0 (the four of both editions and HelicopterControllerSE).
+pub fn every_fmu() -> impl Iterator<Item = &'static Description> {
+    heli_fmu::models::fmi3().map(|m| m.description())
 }
 
 /// One FMI 3.0 instance with its log.
@@ -89,6 +103,18 @@ impl Fmi3 {
                     1,
                     env,
                     Some(record),
+                ),
+                Kind::ScheduledExecution => fmi3InstantiateScheduledExecution(
+                    name.as_ptr(),
+                    token.as_ptr(),
+                    std::ptr::null(),
+                    0,
+                    1,
+                    env,
+                    Some(record),
+                    None,
+                    None,
+                    None,
                 ),
                 _ => {
                     let events = (kind == Kind::CoSimulationWithEvents) as u8;
@@ -155,6 +181,21 @@ impl Fmi3 {
         let [a, b, c, e, f] = &mut flags;
         let status = unsafe { fmi3UpdateDiscreteStates(self.instance, a, b, c, e, f, &mut next) };
         (status, (status == Status::Ok && flags[4] == 1).then_some(next))
+    }
+
+    /// `fmi3ActivateModelPartition(sample, t)`; updates `time` on success.
+    pub fn activate(&mut self, t: f64) -> Status {
+        let clock = self.d.fmi3.clock.as_ref().expect("an FMU with a clock").value_reference;
+        let status = unsafe { fmi3ActivateModelPartition(self.instance, clock, t) };
+        if status == Status::Ok {
+            self.time = t;
+        }
+        status
+    }
+
+    /// The clock's interval (s).
+    pub fn interval(&self) -> f64 {
+        self.d.fmi3.clock.as_ref().expect("an FMU with a clock").interval
     }
 
     /// `fmi3DoStep(time, h)` with the flags; updates `time` on success.
