@@ -37,7 +37,8 @@ check leak_cycles_me "$me_and_fmi3_cycles" " (Model Exchange)"
 
 # FMI 3.0 (issue 17): the same check over FMI 3.0 cycles
 # (examples/leak_cycles_fmi3.rs: Co-Simulation with and without event mode and
-# early return, Model Exchange; FMU states serialised and deserialised, arrays,
+# early return, Model Exchange, Scheduled Execution (HelicopterControllerSE,
+# issue 24); FMU states serialised and deserialised, arrays,
 # refused calls, terminate, reset), over every FMU and interface it offers.
 # An FMI 3.0 cycle does more (every kind of instance of one FMU, states,
 # refusals): a fifth as many (2,000 by default, ~50 s under valgrind), as for ME.

@@ -70,7 +70,9 @@ controls <code>delta_*</code>.</li>
 aerodynamic term; the controller does not see them.</li>
 <li>Measurement noise is off by default; set <code>noise_std[i]</code> (and <code>noise_seed</code>,
 <code>noise_period</code>) to add it to the states the controller sees.</li>
-<li>Linear perturbation model: states are deviations from the trim of the chosen flight condition.</li>
+<li>Linear perturbation model: states are deviations from the trim of the chosen flight condition.
+The start values of the 13 state outputs (initial = exact, 0: trim) are the initial states: set
+them before initialization ends to start off trim.</li>
 <li>Units are the paper's: ft/s for velocities, rad for angles (shown in deg), rad/s for rates.</li>
 </ul>
 
@@ -123,7 +125,9 @@ and the gusts <code>u_gust v_gust w_gust</code> (ft/s, body axes). They are held
 and the plant is stepped by its exact zero-order-hold discretisation: exact for
 piecewise-constant inputs at any step size.</li>
 <li>Outputs: the 13 states (deviations from trim; ft/s, rad/s, rad, shown in deg). No direct
-feedthrough. The open loop is unstable (Table 2): close the loop from the start.</li>
+feedthrough. Their start values (initial = exact, 0: trim) are the initial states: set them
+before initialization ends to start off trim. The open loop is unstable (Table 2): close the loop
+from the start.</li>
 <li>FMU states (get, set, serialize) restore bit for bit; every misuse returns fmi2Error with a
 message and changes nothing.</li>
 </ul>
@@ -156,6 +160,34 @@ The repository's <code>docs/CONTROLLER.md</code> describes the law, the weights 
 </ul>
 "#;
 
+/// `HelicopterControllerSE.fmu`'s page (FMI 3.0 only).
+const CONTROLLER_SE: &str = r#"<p>The digital LQR flight controller of <code>HelicopterController.fmu</code>
+as one model partition for FMI 3.0 Scheduled Execution: its 100 Hz sample is the time-based input
+clock <code>sample</code> (intervalVariability constant, intervalDecimal 0.01 s), the measured
+states <code>u</code> &hellip; <code>d</code> and the commands <code>u_ref</code> &hellip;
+<code>theta_ref</code> are its clocked inputs, <code>delta_*</code> and
+<code>saturated_channels</code> its clocked outputs.</p>
+<h2>Usage</h2>
+<ul>
+<li>At each tick <code>t_k = startTime + k 0.01 s</code>, <code>t_0</code> included: set the
+inputs for <code>t_k</code>, call <code>fmi3ActivateModelPartition(sample, t_k)</code>, read the
+outputs. The activation samples the inputs (plus the noise of <code>noise_std</code>), computes
+the command <code>c_k</code> and outputs <code>c_(k-1)</code>, the command of the previous tick
+(one sample of computation delay; 0 after the first activation). The outputs depend on no input
+of the same tick.</li>
+<li>One activation per tick, in order: a repeated, earlier, skipping or off-grid activation is
+refused with a message and changes nothing. <code>fmi3GetIntervalDecimal</code> and
+<code>fmi3GetShiftDecimal</code> answer in Initialization Mode (0.01 s, no shift).</li>
+<li>Parameters: the design (<code>flight_condition</code>, <code>model_variant</code>,
+<code>weights</code>, <code>Q</code>, <code>R</code>, <code>x_max</code>, <code>delta_max</code>,
+the design scales), <code>tracking</code>, <code>actuator_limits</code>, the noise. The sample
+period is the clock's.</li>
+<li>The repository's <code>docs/FMI3.md</code> draws one tick and says why this is an FMU of its
+own (FMI 3.0.2 §2.3.1: an FMU with clocks needs <code>eventModeUsed</code> in
+Co-Simulation).</li>
+</ul>
+"#;
+
 /// `Turbulence.fmu`'s page.
 const TURBULENCE: &str = r#"<p>Dryden turbulence after MIL-F-8785C / MIL-HDBK-1797, low-altitude
 model: gust velocities <code>u_gust v_gust w_gust</code> (ft/s, body axes) for a vehicle flying
@@ -182,6 +214,9 @@ fn introduction(model_identifier: &str) -> (&'static str, &'static str) {
         "Helicopter" => ("Yamaha R-50 helicopter with LQR", HELICOPTER),
         "HelicopterPlant" => ("Yamaha R-50 helicopter, open-loop plant", PLANT),
         "HelicopterController" => ("digital LQR flight controller for the Yamaha R-50", CONTROLLER),
+        "HelicopterControllerSE" => {
+            ("the digital LQR flight controller as a Scheduled Execution partition", CONTROLLER_SE)
+        }
         "Turbulence" => ("Dryden turbulence", TURBULENCE),
         _ => ("", ""),
     }
@@ -214,14 +249,19 @@ none (their description gives the unit of each element). A dependency on an arra
 pub fn index_html(description: &Description, edition: Edition) -> String {
     let identifier = description.model_identifier();
     let (title, introduction) = introduction(identifier);
-    let interfaces =
-        if description.info().model_exchange { "Model Exchange and Co-Simulation" } else { "Co-Simulation" };
+    let info = description.info();
+    let interfaces = match (info.model_exchange, info.co_simulation) {
+        (true, _) => "Model Exchange and Co-Simulation",
+        (false, true) => "Co-Simulation",
+        (false, false) => "Scheduled Execution",
+    };
     // The FMI 2.0 page stays as it was before FMI 3.0 came: only the FMI 3.0 title names its edition.
     let (title_suffix, edition_note, identity) = match edition {
         Edition::Fmi2 => ("", "", format!("GUID <code>{}</code>", description.guid)),
         Edition::Fmi3 => (
             " (FMI 3.0)",
-            FMI3_EDITION_NOTE,
+            // An FMU of FMI 3.0 only has no FMI 2.0 edition to compare with.
+            if description.has_fmi2() { FMI3_EDITION_NOTE } else { "" },
             format!("Instantiation token <code>{}</code>", description.fmi3.instantiation_token),
         ),
     };

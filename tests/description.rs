@@ -618,8 +618,9 @@ fn fmi3_model_structure_names_fmi3_variables() {
         let derivatives = of(&|v| v.derivative_of.is_some());
         assert_eq!(listed("Output"), of(&|v| v.causality == Causality::Output), "{id}");
         assert_eq!(listed("ContinuousStateDerivative"), derivatives, "{id}");
+        // Clocked outputs are no initial unknowns (FMI 3.0 §2.4.8).
         let initial = of(&|v| {
-            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+            (v.causality == Causality::Output && v.initial != Some(Initial::Exact) && !v.clocked)
                 || v.causality == Causality::CalculatedParameter
                 || v.derivative_of.is_some()
         });

@@ -3,8 +3,9 @@
 //! the FMI 2.0 FMUs (`target/fmu/*.fmu`) through its FMI 2.0 side: the same
 //! outputs bit for bit in Co-Simulation (every FMU, the paper's and the
 //! digital scenario), the same derivatives in Model Exchange, a whole array
-//! (`Q`) set in one call giving the design its 13 scalars give, and the
-//! controller in Scheduled Execution equal to its Co-Simulation sample by sample.
+//! (`Q`) set in one call giving the design its 13 scalars give, and
+//! HelicopterControllerSE in Scheduled Execution equal to the Co-Simulation
+//! controller sample by sample.
 //!
 //! The FMUs are built by `cargo run --release -- package` (`scripts/test.sh`
 //! runs it before `cargo test`); if they are missing these tests FAIL.
@@ -245,38 +246,57 @@ fn model_exchange_derivatives_equal_fmi2() {
     }
 }
 
-/// HelicopterController in Scheduled Execution: one activation per tick
-/// gives, sample by sample, the outputs of Co-Simulation steps to the ticks.
+/// HelicopterControllerSE in Scheduled Execution (rust-fmi's importer):
+/// after the measured inputs of `t_k` are set, one activation at `t_k` gives,
+/// sample by sample, the commands the Co-Simulation HelicopterController
+/// applies from `t_k` on the same inputs (one sample of delay: the command
+/// computed at `t_{k-1}`), and the Co-Simulation controller then steps to `t_{k+1}`.
 #[test]
 fn scheduled_execution_equals_co_simulation() {
-    let three = fmi3("HelicopterController");
+    let three = fmi3("HelicopterControllerSE");
+    let controller = fmi3("HelicopterController");
     let md = three.model_description();
-    assert!(md.scheduled_execution.is_some());
+    assert!(md.scheduled_execution.is_some() && md.co_simulation.is_none());
+    assert!(controller.model_description().scheduled_execution.is_none(), "Co-Simulation only");
     let clock = vr3(&three, "sample");
-    let outputs: Vec<u32> = outputs3(&three).into_iter().map(|(_, vr)| vr).collect();
-    let inputs: Vec<u32> = md
+    let outputs: Vec<(String, u32)> = outputs3(&three);
+    let inputs: Vec<(String, u32)> = md
         .model_variables
         .float64()
         .iter()
         .filter(|v| format!("{:?}", fmi::fmi3::schema::AbstractVariableTrait::causality(**v)) == "Input")
-        .map(|v| fmi::fmi3::schema::AbstractVariableTrait::value_reference(*v))
+        .map(|v| {
+            (
+                fmi::fmi3::schema::AbstractVariableTrait::name(*v).to_string(),
+                fmi::fmi3::schema::AbstractVariableTrait::value_reference(*v),
+            )
+        })
         .collect();
+    assert_eq!((inputs.len(), outputs.len()), (19, 4), "13 measured states and 6 references in, 4 commands out");
+    // The same names in the Co-Simulation controller (its value references differ).
+    let cs_inputs: Vec<u32> = inputs.iter().map(|(name, _)| vr3(&controller, name)).collect();
+    let cs_outputs: Vec<u32> = outputs.iter().map(|(name, _)| vr3(&controller, name)).collect();
+    let (inputs, outputs): (Vec<u32>, Vec<u32>) =
+        (inputs.iter().map(|v| v.1).collect(), outputs.iter().map(|v| v.1).collect());
     let mut se = three.instantiate_se("se", false, true).expect("fmi3InstantiateScheduledExecution");
-    let mut cs = three.instantiate_cs("cs", false, true, false, false, &[]).expect("fmi3InstantiateCoSimulation");
+    let mut cs = controller.instantiate_cs("cs", false, true, false, false, &[]).expect("fmi3InstantiateCoSimulation");
     se.enter_initialization_mode(None, 0.0, None).expect("init");
     se.exit_initialization_mode().expect("exit: clock activation mode");
     cs.enter_initialization_mode(None, 0.0, None).expect("init");
     cs.exit_initialization_mode().expect("exit");
-    for k in 1..=200 {
+    let mut moved = false;
+    for k in 0..=200 {
         let measured: Vec<f64> = (0..inputs.len()).map(|j| 0.05 * ((k * (j + 3)) as f64).sin()).collect();
         se.set_float64(&inputs, &measured).expect("set inputs (SE)");
-        cs.set_float64(&inputs, &measured).expect("set inputs (CS)");
+        cs.set_float64(&cs_inputs, &measured).expect("set inputs (CS)");
         se.activate_model_partition(clock, k as f64 * H).expect("fmi3ActivateModelPartition");
-        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
-        cs.do_step((k - 1) as f64 * H, H, true, &mut event, &mut terminate, &mut early, &mut last).expect("fmi3DoStep");
         let (mut y_se, mut y_cs) = (vec![0.0; outputs.len()], vec![0.0; outputs.len()]);
         se.get_float64(&outputs, &mut y_se).expect("get (SE)");
-        cs.get_float64(&outputs, &mut y_cs).expect("get (CS)");
+        cs.get_float64(&cs_outputs, &mut y_cs).expect("get (CS)");
         assert_eq!(bits(&y_se), bits(&y_cs), "sample {k}");
+        moved |= y_se.iter().any(|&y| y != 0.0);
+        let (mut event, mut terminate, mut early, mut last) = (false, false, false, 0.0);
+        cs.do_step(k as f64 * H, H, true, &mut event, &mut terminate, &mut early, &mut last).expect("fmi3DoStep");
     }
+    assert!(moved, "the commands moved");
 }

@@ -349,3 +349,35 @@ fn split_system_and_monolith_agree() {
     // The shifted hypotheses are far from the records: the residual check discriminates.
     assert!(result.split_residuals.plant_shifted > 1e-4 && result.split_residuals.controller_shifted > 1e-4);
 }
+
+/// Issue 24: the system from a perturbed start. The Plant's initial states
+/// (the start values of its state outputs, `initial = "exact"`) set as `.ssv`
+/// values would be, the monolith given the same (its state outputs are exact
+/// too): the master's split run and the monolith replay have the same 13
+/// states at every step, bit for bit, starting at the perturbed state.
+#[test]
+fn split_system_and_monolith_agree_from_a_perturbed_start() {
+    use main_job::importer::Scalar::Real;
+    let (fmu, dir) = load("system_perturbed");
+    let mut system = main_job::ssp_reader::SspSystem::load(&ssp_path(), &dir.join("unpacked_ssp")).unwrap();
+    let x0 = [("u", 2.0), ("w", -1.0), ("theta", 0.05), ("p", 0.02), ("r", -0.01)];
+    let plant = system.components.iter_mut().find(|c| c.name == "Plant").unwrap();
+    plant.parameters.extend(x0.iter().map(|&(n, v)| (n.to_string(), Real(v))));
+    let split = main_job::master::run_system(&system, &dir.join("system_fmus")).unwrap();
+    let parameters = main_job::master::monolith_parameters(&split, &["Plant", "Controller"], &fmu.description).unwrap();
+    for (name, value) in x0 {
+        assert!(parameters.contains(&(name.to_string(), Real(value))), "the monolith starts at {name} = {value} too");
+    }
+    let gust_names = main_job::system_run::GUSTS;
+    let turbulence = split.record("Turbulence").unwrap();
+    let gusts: Vec<&[f64]> = gust_names.iter().map(|g| turbulence.column(g).unwrap()).collect();
+    let mono = main_job::master::run_monolith(&fmu, &parameters, &gust_names, &gusts, &split.time).unwrap();
+    let plant = split.record("Plant").unwrap();
+    let names: Vec<&str> = heli_fmu::model::layout::STATES.iter().map(|s| s.name).collect();
+    let agreement = main_job::master::compare(plant, &mono, &names, &split.time).unwrap();
+    assert_eq!(agreement.first_difference, None, "the split run differs from the monolith");
+    for (name, value) in x0 {
+        assert_eq!(plant.column(name).unwrap()[0], value, "{name} starts perturbed");
+    }
+    assert!(plant.column("u").unwrap()[200] != 2.0, "and moves");
+}

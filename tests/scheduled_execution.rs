@@ -254,7 +254,7 @@ fn refusals_change_nothing() {
         assert!(fmu.blob() == before, "{what}: the refusal changed the FMU state");
     };
     let activate = |t: f64| move |f: &Fmi3| unsafe { fmi3ActivateModelPartition(f.instance, clock, t) };
-    refused(&fmu, "an earlier tick", &activate(-T), "already activated");
+    refused(&fmu, "before the start time", &activate(-T), "before startTime");
     refused(&fmu, "a skipped tick", &activate(T), "skips the tick at 0");
     refused(&fmu, "off the grid", &activate(0.5 * T), "is not a tick");
     assert_eq!(fmu.activate(0.0), Status::Ok);

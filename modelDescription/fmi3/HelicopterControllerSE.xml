@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription
-  fmiVersion="3.0" modelName="HelicopterControllerSE" instantiationToken="{d1e7ec8c-a190-4c54-b8b5-a19a6d8a29f9}" description="Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.) as a Scheduled Execution partition: its 100 Hz sample is a time-based input clock; one sample of computation delay, actuator limits, sensor noise" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
+  fmiVersion="3.0" modelName="HelicopterControllerSE" instantiationToken="{ad5a228b-00c8-4321-9bad-856d01ee9e08}" description="Digital LQR flight controller for the Yamaha R-50 linear model (Dharmayanda et al.) as a Scheduled Execution partition: its 100 Hz sample is a time-based input clock; one sample of computation delay, actuator limits, sensor noise" author="heli-fmu" version="0.1.0" license="MIT" generationTool="heli-fmu build.rs" variableNamingConvention="structured">
   <ScheduledExecution
     modelIdentifier="HelicopterControllerSE" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true"/>
   <UnitDefinitions>
@@ -150,11 +150,6 @@
     <Output valueReference="120" dependencies="191"/>
     <Output valueReference="121" dependencies="191"/>
     <Output valueReference="122" dependencies="191"/>
-    <InitialUnknown valueReference="118" dependencies=""/>
-    <InitialUnknown valueReference="119" dependencies=""/>
-    <InitialUnknown valueReference="120" dependencies=""/>
-    <InitialUnknown valueReference="121" dependencies=""/>
-    <InitialUnknown valueReference="122" dependencies=""/>
     <InitialUnknown valueReference="123" dependencies="1 2 3 4 5 9 10 23 27 40 41 54 55 56 57 58 59 60 61 62 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98"/>
   </ModelStructure>
 </fmiModelDescription>

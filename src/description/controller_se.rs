@@ -96,13 +96,14 @@ fn structure(table: &[Variable], v: &Variable) -> Structure {
     match v.causality {
         // One sample of delay: no input of the same activation feeds through.
         // The outputs' dependency on the clock is the clock's own, added
-        // where the clock is known (`xml3.rs`, `fmi3/dependencies.rs`); in
-        // Initialization Mode they are the trim (0), whatever the knowns.
-        Causality::Output => Structure {
-            output: Some(Dependencies::Only(Vec::new())),
-            derivative: None,
-            initial: Some(Dependencies::Only(Vec::new())),
-        },
+        // where the clock is known (`xml3.rs`, `fmi3/dependencies.rs`).
+        // Clocked outputs are no initial unknowns (§2.4.8 InitialUnknown:
+        // outputs "that are not clocked variables", and clocked ones only if
+        // the FMU initializes them in Initialization Mode; these are computed
+        // by the activations).
+        Causality::Output => {
+            Structure { output: Some(Dependencies::Only(Vec::new())), derivative: None, initial: None }
+        }
         Causality::CalculatedParameter => Structure {
             initial: Some(Dependencies::Only(
                 table.iter().filter(|k| k.causality == Causality::Parameter).map(|k| k.value_reference).collect(),

@@ -73,6 +73,13 @@ impl<M: Model> Instance<M> {
                 schedule()
             )));
         }
+        if wanted < 0.0 {
+            return Err(CallError::error(format!(
+                "activationTime = {time} is before startTime = {start}: the clock \"{}\" ticks first at startTime, \
+                 and activation times must increase (FMI 3.0.2 §5.2.1); the next tick is {next_time}",
+                clock.name
+            )));
+        }
         if wanted < next {
             return Err(CallError::error(format!(
                 "activationTime = {time}: the tick at {} was already activated; consecutive activations must have \

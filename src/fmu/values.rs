@@ -223,11 +223,10 @@ impl<M: Model> Instance<M> {
         }
         let state = self.continuous_state_index(variable);
         if let Some(k) = state {
-            let state_settable = match (self.phase, self.options.edition) {
-                (Phase::ContinuousTimeMode, _) => true,
-                (Phase::EventMode, Edition::Fmi3) => true,
-                _ => false,
-            };
+            let state_settable = matches!(
+                (self.phase, self.options.edition),
+                (Phase::ContinuousTimeMode, _) | (Phase::EventMode, Edition::Fmi3)
+            );
             if state_settable {
                 return Ok(Target::ContinuousState(k));
             }

@@ -220,8 +220,10 @@ pub fn run_system(system: &SspSystem, work_dir: &Path) -> Result<SplitRun, Strin
 }
 
 /// The monolith's settings for the split system: every effective parameter of
-/// `components` that `Helicopter.fmu` has (as parameter or input), plus
-/// `controller_type = digital`; a name set differently by two components is an error.
+/// `components` that `Helicopter.fmu` has (as parameter or input, or as an
+/// output whose start value is exact: an initial state set in the `.ssv`),
+/// plus `controller_type = digital`; a name set differently by two
+/// components is an error.
 pub fn monolith_parameters(
     run: &SplitRun,
     components: &[&str],
@@ -231,7 +233,8 @@ pub fn monolith_parameters(
     for (component, parameters) in run.effective.iter().filter(|(c, _)| components.contains(&c.as_str())) {
         for (name, value) in parameters {
             let Ok(v) = monolith.variable(name) else { continue };
-            if v.causality != "parameter" && v.causality != "input" {
+            let initial_state = v.causality == "output" && v.initial.as_deref() == Some("exact");
+            if v.causality != "parameter" && v.causality != "input" && !initial_state {
                 continue;
             }
             match out.iter().find(|(n, _)| n == name) {

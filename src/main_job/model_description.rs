@@ -24,6 +24,8 @@ pub struct Variable {
     pub value_reference: u32,
     pub var_type: VarType,
     pub causality: String,
+    /// The `initial` attribute, where declared.
+    pub initial: Option<String>,
     pub declared_type: Option<String>,
     pub unit: Option<String>,
     pub start: Option<String>,
@@ -86,6 +88,7 @@ impl ModelDescription {
                                 value_reference: vr,
                                 var_type: VarType::Real,
                                 causality: get("causality").unwrap_or_else(|| "local".into()),
+                                initial: get("initial"),
                                 declared_type: None,
                                 unit: None,
                                 start: None,

@@ -73,8 +73,10 @@ def data_dir() -> pathlib.Path:
     return DATA_DIR
 
 
-#: Every FMU the package step writes, by modelIdentifier (beside Helicopter.fmu).
+#: Every FMU the package step writes in both editions, by modelIdentifier (beside Helicopter.fmu).
 EVERY_FMU = ["Helicopter", "HelicopterPlant", "HelicopterController", "Turbulence"]
+#: The FMUs of FMI 3.0 only (target/fmu/fmi3/): the controller as a Scheduled Execution partition.
+FMI3_ONLY = ["HelicopterControllerSE"]
 
 
 @pytest.fixture(scope="session", params=EVERY_FMU)

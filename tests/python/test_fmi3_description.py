@@ -17,7 +17,7 @@ from lxml import etree
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SCHEMA = REPO / "schemas" / "fmi3" / "fmi3ModelDescription.xsd"
 COPIES = REPO / "modelDescription" / "fmi3"
-MODELS = ["Helicopter", "HelicopterPlant", "HelicopterController", "Turbulence"]
+MODELS = ["Helicopter", "HelicopterPlant", "HelicopterController", "Turbulence", "HelicopterControllerSE"]
 #: The FMI 3.0 arrays each FMU declares, with their dimensions.
 ARRAYS = {
     "Helicopter": {"Q": [13], "R": [4], "x_max": [13], "delta_max": [4], "noise_std": [13], "K": [4, 13],
@@ -26,6 +26,8 @@ ARRAYS = {
     "HelicopterController": {"Q": [13], "R": [4], "x_max": [13], "delta_max": [4], "noise_std": [13],
                              "Kd": [4, 17]},
     "Turbulence": {"sigma": [3], "scale_length": [3]},
+    "HelicopterControllerSE": {"Q": [13], "R": [4], "x_max": [13], "delta_max": [4], "noise_std": [13],
+                               "Kd": [4, 17]},
 }
 
 
@@ -53,6 +55,11 @@ def test_fmpy_finds_no_problem_and_reads_the_arrays(model):
     arrays = {v.name: [int(d.start) for d in v.dimensions] for v in md.modelVariables if v.dimensions}
     assert arrays == ARRAYS[model]
     assert (md.modelExchange is not None) == (model in ("Helicopter", "HelicopterPlant"))
+    # Scheduled Execution only for HelicopterControllerSE, which has no Co-Simulation (docs/FMI3.md).
+    assert (md.scheduledExecution is not None) == (model == "HelicopterControllerSE")
+    if model == "HelicopterControllerSE":
+        assert md.coSimulation is None and md.scheduledExecution.modelIdentifier == model
+        return
     cs = md.coSimulation
     assert cs.modelIdentifier == model and cs.hasEventMode and cs.mightReturnEarlyFromDoStep
     assert not cs.providesIntermediateUpdate

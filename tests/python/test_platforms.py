@@ -33,7 +33,7 @@ import zipfile
 
 import pytest
 
-from conftest import EVERY_FMU, REPO
+from conftest import EVERY_FMU, FMI3_ONLY, REPO
 from test_fmu_validate import FMI_FUNCTIONS
 
 FMU_DIR = REPO / "target" / "fmu"
@@ -83,6 +83,11 @@ def _fmus() -> list[tuple[str, bytes, str]]:
             if not path.is_file():
                 pytest.fail(f"{path} does not exist: {RELEASE_HINT}", pytrace=False)
             found.append((str(path.relative_to(FMU_DIR)), path.read_bytes(), edition))
+    for name in FMI3_ONLY:
+        path = FMU_DIR / "fmi3" / f"{name}.fmu"
+        if not path.is_file():
+            pytest.fail(f"{path} does not exist: {RELEASE_HINT}", pytrace=False)
+        found.append((str(path.relative_to(FMU_DIR)), path.read_bytes(), "3.0"))
     if not SSP.is_file():
         pytest.fail(f"{SSP} does not exist: {RELEASE_HINT}", pytrace=False)
     with zipfile.ZipFile(SSP) as ssp:
@@ -109,8 +114,8 @@ def _binaries(platform: str) -> list[tuple[str, bytes]]:
 
 
 def test_every_fmu_carries_exactly_the_expected_platforms():
-    # 4 FMU files per edition + the 3 FMUs of the system
-    assert len(_fmus()) == 2 * len(EVERY_FMU) + 3
+    # 4 FMU files per edition, HelicopterControllerSE (FMI 3.0 only) + the 3 FMUs of the system
+    assert len(_fmus()) == 2 * len(EVERY_FMU) + len(FMI3_ONLY) + 3
     for label, data, edition in _fmus():
         with zipfile.ZipFile(io.BytesIO(data)) as fmu:
             folders = sorted({n.split("/")[1] for n in fmu.namelist() if n.startswith("binaries/")})

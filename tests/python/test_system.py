@@ -70,6 +70,8 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
 log_output_level(CosimLogLevel.WARNING)
 ssp, steps, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+# Optional: the Plant's initial states "name=value,..." (its state outputs' start values).
+initial = dict(item.split("=") for item in sys.argv[5].split(",")) if len(sys.argv) > 5 else {}
 execution = CosimExecution.from_ssp_file(ssp)  # the step size: the SSD's OSP annotation
 series = CosimObserver.create_time_series(buffer_size=steps + 10)
 assert execution.add_observer(observer=series)
@@ -82,6 +84,9 @@ for instance, names in watched.items():
     for name in names:
         assert series.start_time_series(index, variables[name], CosimVariableType.REAL), name
         refs[f"{instance}.{name}"] = (index, variables[name])
+    if instance == "Plant":
+        for name, value in initial.items():
+            assert execution.real_initial_value(index, variables[name], float(value)), name
 # The observer records the initial values (step 0) and after each step but the
 # last: one step more than needed.
 assert execution.step(step_count=steps + 1)
@@ -96,17 +101,22 @@ print("DONE")
 """
 
 
-@pytest.fixture(scope="module")
-def libcosim_run(ssp_path, tmp_path_factory):
-    out = tmp_path_factory.mktemp("system") / "libcosim.npz"
-    proc = subprocess.run([sys.executable, "-c", LIBCOSIM_SCRIPT, str(ssp_path), str(STEPS), str(out), ",".join(STATES)],
-                          capture_output=True, text=True, timeout=900)
+def run_libcosim(ssp_path, out, steps: int = STEPS, initial: dict | None = None) -> dict:
+    arguments = [sys.executable, "-c", LIBCOSIM_SCRIPT, str(ssp_path), str(steps), str(out), ",".join(STATES)]
+    if initial:
+        arguments.append(",".join(f"{name}={value!r}" for name, value in initial.items()))
+    proc = subprocess.run(arguments, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0 and "DONE" in proc.stdout, (
         f"the libcosim run died (exit {proc.returncode})\nstdout:\n{proc.stdout[-3000:]}\nstderr:\n{proc.stderr[-3000:]}")
     data = dict(np.load(out))
-    assert len(data["t"]) == STEPS + 1
-    np.testing.assert_allclose(data["t"], np.arange(STEPS + 1) * STEP, rtol=0, atol=1e-12)
+    assert len(data["t"]) == steps + 1
+    np.testing.assert_allclose(data["t"], np.arange(steps + 1) * STEP, rtol=0, atol=1e-12)
     return data
+
+
+@pytest.fixture(scope="module")
+def libcosim_run(ssp_path, tmp_path_factory):
+    return run_libcosim(ssp_path, tmp_path_factory.mktemp("system") / "libcosim.npz")
 
 
 def ssv_parameters(ssp_path: pathlib.Path, element: str) -> dict[str, tuple[str, str]]:
@@ -120,9 +130,10 @@ def ssv_parameters(ssp_path: pathlib.Path, element: str) -> dict[str, tuple[str,
     return out
 
 
-def monolith(fmu_path: str, parameters: dict, gusts: np.ndarray, steps: int) -> np.ndarray:
+def monolith(fmu_path: str, parameters: dict, gusts: np.ndarray, steps: int, initial: dict | None = None) -> np.ndarray:
     """Helicopter.fmu stepped through fmpy's low-level API with `parameters`, the
-    digital controller, and the gust at t_k set before the step from t_k."""
+    digital controller, the gust at t_k set before the step from t_k, and the
+    initial states `initial` (the state outputs' start values)."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
     md = read_model_description(fmu_path)
@@ -138,6 +149,8 @@ def monolith(fmu_path: str, parameters: dict, gusts: np.ndarray, steps: int) -> 
         else:
             slave.setBoolean([vr[name]], [value == "true"])
     slave.setInteger([vr["controller_type"]], [2])  # digital: the split controller's kind
+    for name, value in (initial or {}).items():
+        slave.setReal([vr[name]], [value])
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()
     slave.exitInitializationMode()
@@ -163,6 +176,27 @@ def test_split_and_monolith_agree_at_every_step(fmu_path, ssp_path, libcosim_run
     scale = np.abs(split).max(axis=0)
     assert np.all(scale > 0), "a state never moved: the system did not run"
     difference = np.abs(mono - split) / scale
+    worst = np.unravel_index(difference.argmax(), difference.shape)
+    assert difference.max() <= 1e-9, (f"split and monolith differ by {difference.max():.3e} (state "
+                                      f"{STATES[worst[1]]} at t = {worst[0] * STEP:.2f} s)")
+
+
+def test_split_and_monolith_agree_from_a_perturbed_start(fmu_path, ssp_path, tmp_path):
+    """Issue 24: the Plant's initial states set in libcosim (real_initial_value on
+    its state outputs, initial = exact), the monolith given the same: the same
+    agreement as from trim, and both start at the perturbed state."""
+    initial = {"u": 2.0, "w": -1.0, "theta": 0.05, "p": 0.02, "r": -0.01}
+    steps = 500
+    run = run_libcosim(ssp_path, tmp_path / "perturbed.npz", steps=steps, initial=initial)
+    parameters = {**ssv_parameters(ssp_path, "Plant"), **ssv_parameters(ssp_path, "Controller")}
+    gusts = np.column_stack([run[f"Turbulence.{a}_gust"] for a in "uvw"])
+    split = np.column_stack([run[f"Plant.{s}"] for s in STATES])
+    mono = monolith(fmu_path, parameters, gusts, steps, initial=initial)
+    x0 = np.array([initial.get(s, 0.0) for s in STATES])
+    np.testing.assert_array_equal(split[0], x0)
+    np.testing.assert_array_equal(mono[0], x0)
+    scale = np.abs(split).max(axis=0)
+    difference = np.abs(mono - split) / np.where(scale > 0, scale, 1.0)
     worst = np.unravel_index(difference.argmax(), difference.shape)
     assert difference.max() <= 1e-9, (f"split and monolith differ by {difference.max():.3e} (state "
                                       f"{STATES[worst[1]]} at t = {worst[0] * STEP:.2f} s)")
