@@ -330,7 +330,7 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
             only(&[ClockActivationMode], "Clock Activation Mode only", Verdict::Forbidden("off the clock's grid"))
         }
         Call::Activate(_) | Call::ActivateOffGrid => Verdict::Forbidden("Scheduled Execution only"),
-        // The constant clock's interval: Initialization Mode only (§2.2.9, §5.2.1).
+        // The constant clock's interval: Initialization Mode only (§2.2.8, §5.2.1).
         Call::GetInterval if se => only(&[InitializationMode], "Initialization Mode only", Verdict::Legal(&[])),
         Call::GetInterval => Verdict::Forbidden("no clock"),
         Call::ClockAccess(_) => Verdict::Forbidden("no clock that fmi3GetClock / fmi3SetClock act on"),

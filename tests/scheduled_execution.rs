@@ -4,7 +4,7 @@
 //! states equal to `Helicopter` (controller_type digital, weights bryson,
 //! control_delay 1) bit for bit at every sample; the tick at the start time
 //! counts; the refusals of FMI 3.0.2 §5.2.1 change nothing; the clock
-//! functions answer as §2.2.9 and §5.2 say.
+//! functions answer as §2.2.8 and §5.2 say.
 //!
 //! One tick at `t_k = k·T`: read the plant's states `x(t_k)`, set them (and
 //! the references) as the controller's clocked inputs, activate the partition
@@ -280,7 +280,7 @@ fn refusals_change_nothing() {
     assert_eq!(fmu.activate(T), Status::Ok, "{}", fmu.last_message());
 }
 
-/// FMI 3.0.2 §2.2.9 (Overview of Clock types): a constant clock's interval
+/// FMI 3.0.2 §2.2.8 (Overview of Clock types): a constant clock's interval
 /// and shift are queried in Initialization Mode; the first report is
 /// fmi3IntervalChanged, later ones fmi3IntervalUnchanged (the interval is constant).
 #[test]

@@ -269,7 +269,7 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         f if is_set(f) => {
             legal(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode])
         }
-        // The constant clock of Scheduled Execution: §2.2.9's "Overview of
+        // The constant clock of Scheduled Execution: §2.2.8's "Overview of
         // Clock types" lists fmi3GetInterval and fmi3GetShift in
         // Initialization Mode for it (whose list of §2.3.3 has them); Clock
         // Activation Mode allows fmi3GetInterval* for tunable and changing

@@ -17,7 +17,7 @@ pub struct Fmi3Clock {
     pub value_reference: u32,
     /// `intervalDecimal` in s: the constant interval between ticks.
     pub interval: f64,
-    /// `priority` (§2.4.7.5: mandatory for input clocks in Scheduled
+    /// `priority` (§2.4.4, the ClockType attributes: mandatory for input clocks in Scheduled
     /// Execution); the only clock, so 0.
     pub priority: u32,
     pub description: String,

@@ -12,7 +12,7 @@
 //! Co-Simulation importers. So `HelicopterController.fmu` keeps Co-Simulation
 //! (no clock), and this FMU offers `<ScheduledExecution>` only.
 //!
-//! The clock is `constant` (§2.4.7.5, table "Overview of Clock types"): its
+//! The clock is `constant` (§2.2.8, table "Overview of Clock types"): its
 //! interval is the FMU's, declared as `intervalDecimal` ([`SAMPLE_PERIOD`]),
 //! because the design (the digital LQR gain) is made for one sample period.
 //! There is therefore no `sample_period` parameter, and no `control_delay`:

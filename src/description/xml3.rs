@@ -124,9 +124,9 @@ fn write_scheduled_execution(w: &mut XmlWriter, model_identifier: &str) -> io::R
     Ok(())
 }
 
-/// The input clock, after the variables of the table (§2.4.7.5: a time-based
-/// periodic input clock of constant interval, with the `priority` Scheduled
-/// Execution requires of input clocks).
+/// The input clock, after the variables of the table (§2.4.7.5 `<Clock>`: a
+/// time-based periodic input clock of constant interval, with the `priority`
+/// Scheduled Execution requires of input clocks, §2.4.4).
 fn write_clock(w: &mut XmlWriter, clock: &Fmi3Clock) -> io::Result<()> {
     let value_reference = clock.value_reference.to_string();
     let interval = real(clock.interval);

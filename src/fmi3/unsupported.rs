@@ -54,15 +54,15 @@ macro_rules! no_such_clocks {
 
 no_such_clocks! {
     fmi3GetIntervalFraction(vrs: *const Fmi3ValueReference, n: usize, counters: *mut u64, resolutions: *mut u64, qualifiers: *mut i32)
-        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.7.5), which the fraction functions need";
+        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.4), which the fraction functions need";
     fmi3SetIntervalFraction(vrs: *const Fmi3ValueReference, n: usize, counters: *const u64, resolutions: *const u64)
-        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.7.5), which the fraction functions need";
+        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.4), which the fraction functions need";
     fmi3SetIntervalDecimal(vrs: *const Fmi3ValueReference, n: usize, intervals: *const f64)
-        => "the sample clock's interval is constant (intervalVariability = constant): fmi3SetInterval* serves fixed and tunable clocks only (FMI 3.0.2 §2.2.9, Overview of Clock types)";
+        => "the sample clock's interval is constant (intervalVariability = constant): fmi3SetInterval* serves fixed and tunable clocks only (FMI 3.0.2 §2.2.8, Overview of Clock types)";
     fmi3GetShiftFraction(vrs: *const Fmi3ValueReference, n: usize, counters: *mut u64, resolutions: *mut u64)
-        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.7.5), which the fraction functions need";
+        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.4), which the fraction functions need";
     fmi3SetShiftDecimal(vrs: *const Fmi3ValueReference, n: usize, shifts: *const f64)
-        => "the sample clock is constant, with no shift to set (FMI 3.0.2 §2.2.9, Overview of Clock types)";
+        => "the sample clock is constant, with no shift to set (FMI 3.0.2 §2.2.8, Overview of Clock types)";
     fmi3SetShiftFraction(vrs: *const Fmi3ValueReference, n: usize, counters: *const u64, resolutions: *const u64)
-        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.7.5), which the fraction functions need";
+        => "no clock declares supportsFraction = true (FMI 3.0.2 §2.4.4), which the fraction functions need";
 }

@@ -91,7 +91,7 @@ impl<M: Model> Instance<M> {
         if wanted > next {
             return Err(CallError::error(format!(
                 "activationTime = {time} skips the tick at {next_time}: {}, and each tick is activated in order \
-                 (a periodic clock of constant interval, FMI 3.0.2 §2.4.7.5)",
+                 (a periodic clock of constant interval, FMI 3.0.2 §2.2.8)",
                 schedule()
             )));
         }
@@ -106,7 +106,7 @@ impl<M: Model> Instance<M> {
     }
 }
 
-/// `fmi3IntervalQualifier` (FMI 3.0.2 §2.2.9, `fmi3GetIntervalDecimal`).
+/// `fmi3IntervalQualifier` (FMI 3.0.2 §2.2.8, `fmi3GetIntervalDecimal`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[repr(i32)]
 pub enum IntervalQualifier {
@@ -134,7 +134,7 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a clock query outside Initialization Mode: the clock is a
     /// constant periodic clock, whose interval and shift the table "Overview
-    /// of Clock types" (FMI 3.0.2 §2.2.9) lets the importer query in
+    /// of Clock types" (FMI 3.0.2 §2.2.8) lets the importer query in
     /// Initialization Mode; §5.2.1 allows `fmi3GetInterval*` in Clock
     /// Activation Mode for tunable and changing clocks only.
     fn require_clock_query(&self, function: &str, clock: &Fmi3Clock) -> CallResult {
@@ -143,7 +143,7 @@ impl<M: Model> Instance<M> {
         }
         Err(CallError::error(format!(
             "{} is not allowed in state \"{}\": the clock \"{}\" is a constant periodic clock (intervalDecimal = {} \
-             s, no shift, in modelDescription.xml), queried in Initialization Mode only (FMI 3.0.2 §2.2.9, \
+             s, no shift, in modelDescription.xml), queried in Initialization Mode only (FMI 3.0.2 §2.2.8, \
              Overview of Clock types; in Clock Activation Mode §5.2.1 allows it for tunable and changing clocks only)",
             self.options.edition.function(function),
             self.options.phase_name(self.phase),
@@ -172,7 +172,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi3GetShiftDecimal`: the clock declares no shift (`shiftDecimal`
-    /// defaults to 0, §2.4.7.5): its first tick is at the start time.
+    /// defaults to 0, §2.4.4): its first tick is at the start time.
     pub fn get_shift_decimal(&mut self, vrs: &[u32], shifts: &mut [f64]) -> CallResult {
         let clock = self.clock_of_all("GetShiftDecimal", vrs)?;
         self.require_clock_query("GetShiftDecimal", clock)?;
@@ -185,7 +185,7 @@ impl<M: Model> Instance<M> {
     /// and these FMUs' Model Exchange and Co-Simulation interfaces have none;
     /// in Scheduled Execution the clock is an input clock, whose ticks the
     /// scheduler signals with `fmi3ActivateModelPartition` "but not the input
-    /// Clocks" (§2.2.9), and `fmi3GetClock` serves output clocks in Clock
+    /// Clocks" (§2.2.8), and `fmi3GetClock` serves output clocks in Clock
     /// Update Mode only (§5.2.2), which these FMUs never enter.
     pub fn refuse_clock_access(&self, function: &str, vrs: &[u32]) -> CallError {
         let clock = match self.clock_of_all(function, vrs) {
@@ -196,7 +196,7 @@ impl<M: Model> Instance<M> {
             "fmi3GetClock reads output clocks, in Clock Update Mode (FMI 3.0.2 §5.2.2), and this FMU has none"
         } else {
             "fmi3SetClock activates clocks in Event Mode (Model Exchange, Co-Simulation), which Scheduled Execution \
-             has not; an input clock's tick is signalled by activating its partition (FMI 3.0.2 §2.2.9, §5.2.1)"
+             has not; an input clock's tick is signalled by activating its partition (FMI 3.0.2 §2.2.8, §5.2.1)"
         };
         CallError::error(format!(
             "{}: the clock \"{}\" is an input clock of Scheduled Execution, activated with \
