@@ -155,7 +155,7 @@ fn wrong_guid_and_type_are_refused_with_a_message() {
 }
 
 #[test]
-fn incomplete_callbacks_get_null_and_say_what_is_missing() {
+fn only_a_missing_struct_or_logger_is_refused() {
     let name = CString::new("callbacks").unwrap();
     for fmu in every_fmu() {
         let guid = CString::new(fmu.guid).unwrap();
@@ -168,24 +168,160 @@ fn incomplete_callbacks_get_null_and_say_what_is_missing() {
         let without_logger = CallbackFunctions { logger: None, ..*complete };
         assert!(instantiate(&without_logger).is_null(), "{}: logger = NULL accepted", fmu.model_identifier());
         assert_eq!(logger.len(), 0, "a message reached a logger that was not given");
+        // FMI 2.0.5 section 2.1.5: with canNotUseMemoryManagementFunctions = true
+        // (declared) allocateMemory and freeMemory are not used and may be NULL;
+        // stepFinished may always be NULL (it is in `complete`).
         let cases = [
-            ("allocateMemory", CallbackFunctions { allocate_memory: None, ..*complete }),
-            ("freeMemory", CallbackFunctions { free_memory: None, ..*complete }),
-            (
-                "allocateMemory and freeMemory",
-                CallbackFunctions { allocate_memory: None, free_memory: None, ..*complete },
-            ),
+            ("complete", CallbackFunctions { ..*complete }),
+            ("allocateMemory = NULL", CallbackFunctions { allocate_memory: None, ..*complete }),
+            ("freeMemory = NULL", CallbackFunctions { free_memory: None, ..*complete }),
+            ("both NULL", CallbackFunctions { allocate_memory: None, free_memory: None, ..*complete }),
         ];
-        for (missing, functions) in cases {
-            assert!(instantiate(&functions).is_null(), "{}: {missing} = NULL accepted", fmu.model_identifier());
-            let (status, _, message) = logger.last().expect("no message");
-            assert_eq!(status, Status::Error as c_int);
-            assert!(message.contains(&format!("lack {missing}:")) && message.contains("2.1.5"), "{message}");
+        for (what, functions) in cases {
+            let c = instantiate(&functions);
+            assert!(!c.is_null(), "{}: {what} refused: {:?}", fmu.model_identifier(), logger.last());
+            unsafe { fmi2FreeInstance(c) };
         }
-        // stepFinished may be NULL (it is in `complete`), and nothing else is needed.
-        let c = instantiate(complete);
-        assert!(!c.is_null(), "{}: complete callbacks refused", fmu.model_identifier());
-        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+/// The callbacks fmusim 0.8 passes (issue 24): a logger, allocateMemory =
+/// freeMemory = stepFinished = NULL, its own componentEnvironment, and
+/// fmuResourceLocation = NULL. Every FMU runs a Co-Simulation (1 s at 10 ms)
+/// and, where it offers one, a Model Exchange simulation (forward Euler, as
+/// fmusim's Euler solver does) to fmi2Terminate and fmi2FreeInstance, every
+/// call fmi2OK; the Model Exchange states end where Co-Simulation's do (the
+/// FMU steps exactly), within Euler's error.
+#[test]
+fn fmusim_callbacks_run_every_fmu_to_the_end() {
+    for description in every_fmu() {
+        let cs = FmusimRun::new(description, FMI2_CO_SIMULATION);
+        cs.start(1.0);
+        for k in 0..100 {
+            assert_eq!(unsafe { fmi2DoStep(cs.c, k as f64 * 0.01, 0.01, 1) }, Status::Ok, "{}", cs.id());
+        }
+        cs.finish();
+        if !description.info().model_exchange {
+            continue;
+        }
+        let me = FmusimRun::new(description, FMI2_MODEL_EXCHANGE);
+        let end = 0.02;
+        me.start(end);
+        let states = me.euler(end, 1e-6);
+        me.finish();
+        let reference = FmusimRun::new(description, FMI2_CO_SIMULATION);
+        reference.start(end);
+        assert_eq!(unsafe { fmi2DoStep(reference.c, 0.0, end, 1) }, Status::Ok);
+        let exact = reference.states();
+        reference.finish();
+        let scale = exact.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(scale > 0.0, "{}: the run moved nothing", me.id());
+        for (k, (a, b)) in states.iter().zip(&exact).enumerate() {
+            assert!((a - b).abs() <= 1e-3 * scale, "{}: state {k}: Euler {a}, exact {b}", me.id());
+        }
+    }
+}
+
+/// One instance made with fmusim's callbacks.
+struct FmusimRun {
+    description: &'static Description,
+    c: Fmi2Component,
+    logger: Logger,
+}
+
+impl FmusimRun {
+    fn new(description: &'static Description, fmu_type: c_int) -> FmusimRun {
+        let mut logger = Logger::new();
+        // The logger records into its own environment, as fmusim's does.
+        *logger.callbacks =
+            CallbackFunctions { allocate_memory: None, free_memory: None, step_finished: None, ..*logger.callbacks };
+        let name = CString::new(description.model_identifier()).unwrap();
+        let guid = CString::new(description.guid).unwrap();
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), null(), &*logger.callbacks, 0, 0) };
+        assert!(!c.is_null(), "{} ({fmu_type}): refused: {:?}", description.model_identifier(), logger.last());
+        FmusimRun { description, c, logger }
+    }
+
+    fn id(&self) -> String {
+        format!("{} {:?}", self.description.model_identifier(), self.logger.last())
+    }
+
+    /// SetupExperiment(0, stop), a command that moves the states, initialization.
+    fn start(&self, stop: f64) {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 1, stop), Status::Ok, "{}", self.id());
+            assert_eq!(fmi2EnterInitializationMode(self.c), Status::Ok, "{}", self.id());
+            let command = ["u_ref", "delta_col", "u", "altitude"]
+                .into_iter()
+                .find_map(|name| self.description.variables.by_name(name).filter(|v| v.causality == Causality::Input));
+            if let Some(input) = command {
+                assert_eq!(fmi2SetReal(self.c, &input.value_reference, 1, &0.05), Status::Ok, "{}", self.id());
+            }
+            assert_eq!(fmi2ExitInitializationMode(self.c), Status::Ok, "{}", self.id());
+        }
+    }
+
+    fn states(&self) -> Vec<f64> {
+        let names = ["u", "v", "p", "q", "phi", "theta", "a", "b", "w", "r", "r_fb", "c", "d"];
+        let vrs: Vec<u32> =
+            names.iter().map(|n| self.description.variables.by_name(n).unwrap().value_reference).collect();
+        let mut x = vec![f64::NAN; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) }, Status::Ok);
+        x
+    }
+
+    /// The event iteration of fmusim's Model Exchange loop.
+    fn event_iteration(&self) -> Option<f64> {
+        let mut info = EventInfo {
+            new_discrete_states_needed: FMI2_TRUE,
+            terminate_simulation: FMI2_FALSE,
+            nominals_of_continuous_states_changed: FMI2_FALSE,
+            values_of_continuous_states_changed: FMI2_FALSE,
+            next_event_time_defined: FMI2_FALSE,
+            next_event_time: 0.0,
+        };
+        while info.new_discrete_states_needed != FMI2_FALSE {
+            assert_eq!(unsafe { fmi2NewDiscreteStates(self.c, &mut info) }, Status::Ok, "{}", self.id());
+            assert_eq!(info.terminate_simulation, FMI2_FALSE);
+        }
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, Status::Ok, "{}", self.id());
+        (info.next_event_time_defined != FMI2_FALSE).then_some(info.next_event_time)
+    }
+
+    /// Forward Euler from 0 to `end` with step `h`, entering event mode at each time event.
+    fn euler(&self, end: f64, h: f64) -> Vec<f64> {
+        let nx = self.description.variables.n_continuous_states();
+        let (mut x, mut dx) = (vec![0.0; nx], vec![0.0; nx]);
+        let mut next_event = self.event_iteration();
+        let steps = (end / h).round() as usize;
+        for k in 1..=steps {
+            unsafe {
+                assert_eq!(fmi2GetContinuousStates(self.c, x.as_mut_ptr(), nx), Status::Ok);
+                assert_eq!(fmi2GetDerivatives(self.c, dx.as_mut_ptr(), nx), Status::Ok, "{}", self.id());
+                let t = k as f64 * h;
+                x.iter_mut().zip(&dx).for_each(|(x, dx)| *x += h * dx);
+                assert_eq!(fmi2SetTime(self.c, t), Status::Ok, "{}", self.id());
+                assert_eq!(fmi2SetContinuousStates(self.c, x.as_ptr(), nx), Status::Ok, "{}", self.id());
+                let (mut enter, mut stop) = (FMI2_TRUE, FMI2_TRUE);
+                assert_eq!(fmi2CompletedIntegratorStep(self.c, 1, &mut enter, &mut stop), Status::Ok);
+                assert_eq!((enter, stop), (FMI2_FALSE, FMI2_FALSE));
+                if next_event.is_some_and(|e| t >= e - 1e-12) {
+                    assert_eq!(fmi2EnterEventMode(self.c), Status::Ok, "{}", self.id());
+                    next_event = self.event_iteration();
+                }
+            }
+        }
+        self.states()
+    }
+
+    fn finish(&self) {
+        assert_eq!(unsafe { fmi2Terminate(self.c) }, Status::Ok, "{}", self.id());
+    }
+}
+
+impl Drop for FmusimRun {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
     }
 }
 

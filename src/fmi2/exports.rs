@@ -79,10 +79,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
     let result = catch_unwind(|| {
-        // FMI 2.0 (section 2.1.5): the callbacks, and in them `logger`,
-        // `allocateMemory` and `freeMemory`, are required (only `stepFinished`
-        // may be NULL). Without a logger nothing could be reported, so that
-        // refusal is silent, as in the Reference FMUs.
+        // Only what the FMU cannot work without is required: the callback
+        // struct and, in it, the logger (without one a refusal could not be
+        // reported: that refusal is silent, as in the Reference FMUs'
+        // fmi2Functions.c). allocateMemory and freeMemory may be NULL: the FMUs
+        // declare canNotUseMemoryManagementFunctions = true, for which FMI 2.0.5
+        // (section 2.1.5) says they are "not used in the FMU" and a void / "a
+        // null pointer can be provided" (fmusim passes NULL for both);
+        // stepFinished "can" be NULL in any case.
         if functions.is_null() || !functions.is_aligned() {
             return ptr::null_mut();
         }
@@ -102,18 +106,6 @@ pub unsafe extern "C" fn fmi2Instantiate(
             logger.log(Status::Error, || format!("fmi2Instantiate: {message}"));
             ptr::null_mut()
         };
-        let missing: Vec<&str> =
-            [("allocateMemory", functions.allocate_memory.is_none()), ("freeMemory", functions.free_memory.is_none())]
-                .into_iter()
-                .filter_map(|(callback, absent)| absent.then_some(callback))
-                .collect();
-        if !missing.is_empty() {
-            return refuse(format!(
-                "the callback functions lack {}: FMI 2.0 (section 2.1.5) requires logger, allocateMemory and \
-                 freeMemory (only stepFinished may be NULL)",
-                missing.join(" and ")
-            ));
-        }
         match name {
             Err(e) => return refuse(e.message),
             Ok(n) if n.trim().is_empty() => {

@@ -1,7 +1,9 @@
 //! Complete `fmi2CallbackFunctions` for code that calls the FMU's exports in
 //! process and has no use for its messages (the examples, the benchmarks and
-//! tests that only check statuses): `fmi2Instantiate` refuses callbacks
-//! without a logger, `allocateMemory` or `freeMemory` (FMI 2.0 §2.1.5).
+//! tests that only check statuses). `fmi2Instantiate` refuses callbacks
+//! without a logger only; `allocateMemory` and `freeMemory` are given all the
+//! same, as an importer that follows FMI 2.0 §2.1.5 to the letter does (the
+//! FMUs never call them: `canNotUseMemoryManagementFunctions = true`).
 //!
 //! Shared by `#[path]` from `tests/common/mod.rs`, `examples/` and `benches/`.
 #![allow(dead_code)]

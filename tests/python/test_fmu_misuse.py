@@ -386,26 +386,30 @@ def test_null_resource_location_is_accepted(make_slave, model_description, vr):
     run_ok(s, vr)
 
 
-def test_incomplete_callbacks_return_null(make_slave, model_description, log_sink):
-    """FMI 2.0 section 2.1.5: logger, allocateMemory and freeMemory are required. Without them
-    fmi2Instantiate returns NULL; with a logger it says which callback is missing."""
+def test_only_a_missing_logger_is_refused(make_slave, model_description, vr, log_sink):
+    """FMI 2.0.5 section 2.1.5: with canNotUseMemoryManagementFunctions = true (declared)
+    allocateMemory and freeMemory are not used and may be NULL, and stepFinished may be NULL:
+    fmusim 0.8 passes exactly that (and fmuResourceLocation = NULL), and the FMU runs. Without
+    the callbacks or without a logger fmi2Instantiate returns NULL, silently (no one to tell)."""
     from fmpy.fmi2 import fmi2CallbackFunctions
     s = make_slave(instantiate=False)
     guid = model_description.guid.encode()
     assert not s.fmi2Instantiate(b"no callbacks", 1, guid, None, None, 0, 1), "functions = NULL accepted"
     full = s._test_callbacks
-    for missing in ["logger", "allocateMemory", "freeMemory"]:
-        partial = fmi2CallbackFunctions()
-        for field in ["logger", "allocateMemory", "freeMemory"]:
-            if field != missing:
-                setattr(partial, field, getattr(full, field))
-        mark = log_sink.mark()
-        assert not s.fmi2Instantiate(b"partial", 1, guid, None, byref(partial), 0, 1), f"{missing} = NULL accepted"
-        messages = [r[3] for r in log_sink.since(mark) if r[1] == fmi2Error]
-        if missing == "logger":
-            assert messages == [], "a message reached a logger that was not given"
-        else:
-            assert any(missing in m and "2.1.5" in m for m in messages), (missing, messages)
+    mark = log_sink.mark()
+    without_logger = fmi2CallbackFunctions()
+    without_logger.allocateMemory = full.allocateMemory
+    without_logger.freeMemory = full.freeMemory
+    assert not s.fmi2Instantiate(b"no logger", 1, guid, None, byref(without_logger), 0, 1), "logger = NULL accepted"
+    assert log_sink.since(mark) == [], "a message reached a logger that was not given"
+    fmusim = fmi2CallbackFunctions()
+    fmusim.logger = full.logger
+    fmusim.componentEnvironment = full.componentEnvironment
+    s.component = s.fmi2Instantiate(b"fmusim", 1, guid, None, byref(fmusim), 0, 0)
+    assert s.component, "fmi2Instantiate refused fmusim's callbacks (NULL allocateMemory/freeMemory/stepFinished)"
+    s._test_callbacks_keepalive = fmusim
+    initialize(s)
+    run_ok(s, vr)
 
 
 def test_many_instances_after_misuse_still_work(make_slave, vr):
