@@ -27,7 +27,8 @@ unsafe extern "C" fn record(env: *mut c_void, status: Status, _category: *const 
     log.lock().unwrap().push((status, unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned()));
 }
 
-/// An FMI 3.0 instance with its log.
+/// An FMI 3.0 instance with its log (loggingOn = true: FMI 3.0 §2.3.1 lets
+/// loggingOn = false silence every message, errors too).
 struct Fmi3 {
     instance: Fmi3Instance,
     log: Box<Log>,
@@ -45,7 +46,7 @@ impl Fmi3 {
                 token.as_ptr(),
                 std::ptr::null(),
                 0,
-                0,
+                1,
                 event_mode as u8,
                 early_return as u8,
                 std::ptr::null(),
@@ -65,7 +66,7 @@ impl Fmi3 {
         let token = CString::new(d.fmi3.instantiation_token).unwrap();
         let env = &*log as *const Log as *mut c_void;
         let instance = unsafe {
-            fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, 0, env, Some(record))
+            fmi3InstantiateModelExchange(name.as_ptr(), token.as_ptr(), std::ptr::null(), 0, 1, env, Some(record))
         };
         assert!(!instance.is_null());
         Fmi3 { instance, log }
@@ -447,21 +448,28 @@ fn refusals_speak_fmi3() {
         assert!(slot.is_null());
         fmi2FreeInstance(c);
     }
-    // A wrong token: NULL, with the token in the message.
-    let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-    let instance = unsafe {
-        fmi3InstantiateModelExchange(
-            c"x".as_ptr(),
-            c"{not-a-token}".as_ptr(),
-            std::ptr::null(),
-            0,
-            0,
-            &*log as *const Log as *mut c_void,
-            Some(record),
-        )
-    };
-    assert!(instance.is_null());
-    assert!(log.lock().unwrap().last().unwrap().1.contains("{not-a-token}"));
+    // A wrong token: NULL, with the token in the message (loggingOn = true;
+    // with loggingOn = false, silently: FMI 3.0 §2.3.1).
+    for logging_on in [1, 0] {
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let instance = unsafe {
+            fmi3InstantiateModelExchange(
+                c"x".as_ptr(),
+                c"{not-a-token}".as_ptr(),
+                std::ptr::null(),
+                0,
+                logging_on,
+                &*log as *const Log as *mut c_void,
+                Some(record),
+            )
+        };
+        assert!(instance.is_null());
+        let log = log.lock().unwrap();
+        match logging_on {
+            1 => assert!(log.last().unwrap().1.contains("{not-a-token}")),
+            _ => assert!(log.is_empty(), "loggingOn = false, yet {log:?}"),
+        }
+    }
     // Model Exchange is refused where only Co-Simulation is offered.
     let controller = heli_fmu::description::controller();
     let token = CString::new(controller.fmi3.instantiation_token).unwrap();
@@ -520,7 +528,7 @@ fn scheduled_execution_equals_co_simulation_sample_by_sample() {
             token.as_ptr(),
             std::ptr::null(),
             0,
-            0,
+            1,
             env,
             Some(record),
             None,
@@ -561,4 +569,230 @@ fn scheduled_execution_equals_co_simulation_sample_by_sample() {
         moved |= a.iter().any(|&c| c != 0.0);
     }
     assert!(moved, "the commands moved (the comparison is not between zeros)");
+}
+
+/// FMI 3.0 §2.3.1: "If loggingOn = fmi3False, then any logging is disabled
+/// and the logMessage callback function must not be called by the FMU";
+/// fmi3SetDebugLogging turns categories on again. FMI 2.0 keeps reporting
+/// errors with loggingOn = fmi2False (FMI 2.0.5 §2.1.5 leaves the categories
+/// of loggingOn to the FMU, and §2.1.3 expects the logger to have been called
+/// before fmi2Error).
+#[test]
+fn logging_off_silences_fmi3_and_not_fmi2_errors() {
+    for model in models::ALL {
+        let d = model.description();
+        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
+        let name = CString::new("quiet").unwrap();
+        let token = CString::new(d.fmi3.instantiation_token).unwrap();
+        let env = &*log as *const Log as *mut c_void;
+        let instance = unsafe {
+            fmi3InstantiateCoSimulation(
+                name.as_ptr(),
+                token.as_ptr(),
+                std::ptr::null(),
+                0,
+                0,
+                0,
+                0,
+                std::ptr::null(),
+                0,
+                env,
+                Some(record),
+                None,
+            )
+        };
+        assert!(!instance.is_null());
+        let fmu = Fmi3 { instance, log };
+        let (mut e, mut t, mut r, mut l) = (0u8, 0u8, 0u8, 0.0);
+        let mut refused_step = || unsafe { fmi3DoStep(fmu.instance, 0.0, 0.01, 0, &mut e, &mut t, &mut r, &mut l) };
+        let logged = || fmu.log.lock().unwrap().clone();
+        assert_eq!(refused_step(), Status::Error);
+        assert_eq!(
+            unsafe { fmi3SetDebugLogging(fmu.instance, 1, 1, [c"noSuchCategory".as_ptr()].as_ptr()) },
+            Status::Error
+        );
+        fmu.init();
+        assert_eq!(unsafe { fmi3Reset(fmu.instance) }, Status::Ok);
+        assert_eq!(logged(), [], "{}: loggingOn = false, yet messages", d.model_identifier());
+        // Errors only: one message per refused call, no events.
+        let categories = [c"logStatusError".as_ptr()];
+        assert_eq!(unsafe { fmi3SetDebugLogging(fmu.instance, 1, 1, categories.as_ptr()) }, Status::Ok);
+        assert_eq!(refused_step(), Status::Error);
+        fmu.init();
+        let messages = logged();
+        assert_eq!(messages.len(), 1, "{}: {messages:?}", d.model_identifier());
+        assert_eq!(messages[0].0, Status::Error);
+        assert!(messages[0].1.contains("fmi3DoStep"), "{messages:?}");
+        // Everything off again (nCategories = 0).
+        assert_eq!(unsafe { fmi3SetDebugLogging(fmu.instance, 0, 0, std::ptr::null()) }, Status::Ok);
+        fmu.log.lock().unwrap().clear();
+        assert_eq!(unsafe { fmi3ExitInitializationMode(fmu.instance) }, Status::Error);
+        assert_eq!(logged(), []);
+
+        // FMI 2.0, loggingOn = false: the error still reaches the logger, the events do not.
+        let fmi2 = Fmi2Logger::new();
+        let c = fmi2.instantiate("fmi2", FMI2_CO_SIMULATION, d.guid, false);
+        assert!(!c.is_null());
+        unsafe {
+            assert_eq!(fmi2DoStep(c, 0.0, 0.01, 1), heli_fmu::fmi2::types::Status::Error);
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), heli_fmu::fmi2::types::Status::Ok);
+        }
+        assert_eq!(fmi2.len(), 1, "{}: {:?}", d.model_identifier(), fmi2.log);
+        assert_eq!(fmi2.last().unwrap().1, "logStatusError");
+        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+/// The `InitialUnknown`s of `d`'s FMI 3.0 description, parsed from its XML
+/// text: `(FMI 3.0 value reference, Some(dependencies) or None when the
+/// attribute is absent)`.
+fn initial_unknowns(d: &Description) -> Vec<(u32, Option<Vec<u32>>)> {
+    d.fmi3
+        .xml
+        .split("<InitialUnknown ")
+        .skip(1)
+        .map(|element| {
+            let element = &element[..element.find("/>").unwrap()];
+            let attribute = |name: &str| {
+                let start = element.find(&format!("{name}=\""))? + name.len() + 2;
+                Some(&element[start..start + element[start..].find('"')?])
+            };
+            let vr = attribute("valueReference").unwrap().parse().unwrap();
+            let dependencies = attribute("dependencies")
+                .map(|list| list.split_whitespace().map(|v| v.parse().unwrap()).collect::<Vec<u32>>());
+            (vr, dependencies)
+        })
+        .collect()
+}
+
+/// FMI 3.0 Initialization Mode (§2.2.12: the unknowns are the floating-point
+/// `InitialUnknown`s; §2.4.8: the knowns are the inputs, the variables with
+/// initial = exact and the independent variable), every FMU and interface,
+/// every Float64 initial unknown by every known, directional and adjoint:
+/// an entry the description declares no dependency for is zero; an output or
+/// state derivative by an input is served and equals a central difference
+/// through the FMU in Initialization Mode (the input moved, the unknown read
+/// back); every other entry (by a parameter or the start time) is refused
+/// with the documented message (docs/FMI3.md). A variable outside the lists
+/// is refused as unknown or known.
+#[test]
+fn initialization_mode_derivatives_follow_the_initial_unknowns() {
+    for model in models::ALL {
+        let d = model.description();
+        let interfaces: &[bool] = if d.info().model_exchange { &[false, true] } else { &[false] };
+        for &exchange in interfaces {
+            let fmu = if exchange { Fmi3::model_exchange(d) } else { Fmi3::co_simulation(d, false, false) };
+            assert_eq!(unsafe { fmi3EnterInitializationMode(fmu.instance, 0, 0.0, 0.0, 0, 0.0) }, Status::Ok);
+            initial_derivatives(d, &fmu);
+        }
+    }
+}
+
+fn initial_derivatives(d: &'static Description, fmu: &Fmi3) {
+    let element = |vr: u32| d.variables.by_value_reference(vr).unwrap();
+    let float = |v: &&heli_fmu::description::Fmi3Variable| element(v.value_reference).value_type == ValueType::Real;
+    let listed = initial_unknowns(d);
+    let unknowns: Vec<_> = d
+        .fmi3
+        .variables
+        .iter()
+        .filter(float)
+        .filter(|v| listed.iter().any(|(vr, _)| *vr == v.value_reference))
+        .collect();
+    let knowns: Vec<_> = d
+        .fmi3
+        .variables
+        .iter()
+        .filter(float)
+        .filter(|v| {
+            let e = element(v.value_reference);
+            matches!(e.causality, Causality::Input | Causality::Independent)
+                || e.initial == Some(heli_fmu::description::Initial::Exact)
+        })
+        .collect();
+    assert!(!unknowns.is_empty() && !knowns.is_empty(), "{}", d.model_identifier());
+    let id = d.model_identifier();
+    let derivative = |u: &heli_fmu::description::Fmi3Variable, k: &heli_fmu::description::Fmi3Variable| {
+        let seed = vec![1.0; k.elements.len()];
+        let mut out = vec![f64::NAN; u.elements.len()];
+        let status = unsafe {
+            fmi3GetDirectionalDerivative(
+                fmu.instance,
+                &u.value_reference,
+                1,
+                &k.value_reference,
+                1,
+                seed.as_ptr(),
+                seed.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
+        };
+        let adjoint_seed = vec![1.0; u.elements.len()];
+        let mut adjoint = vec![f64::NAN; k.elements.len()];
+        let adjoint_status = unsafe {
+            fmi3GetAdjointDerivative(
+                fmu.instance,
+                &u.value_reference,
+                1,
+                &k.value_reference,
+                1,
+                adjoint_seed.as_ptr(),
+                adjoint_seed.len(),
+                adjoint.as_mut_ptr(),
+                adjoint.len(),
+            )
+        };
+        assert_eq!(status, adjoint_status, "{id}: {} by {}", u.name, k.name);
+        (status, out, adjoint)
+    };
+    let (mut zero, mut served, mut refused) = (0, 0, 0);
+    for u in &unknowns {
+        let declared = &listed.iter().find(|(vr, _)| *vr == u.value_reference).unwrap().1;
+        let modelled = {
+            let e = element(u.value_reference);
+            e.causality == Causality::Output || e.derivative_of.is_some()
+        };
+        for k in &knowns {
+            let what = format!("{id}: d {} / d {}", u.name, k.name);
+            let (status, out, adjoint) = derivative(u, k);
+            let by_input = element(k.value_reference).causality == Causality::Input;
+            if declared.as_ref().is_some_and(|list| !list.contains(&k.value_reference)) {
+                assert_eq!(status, Status::Ok, "{what}: {:?}", fmu.log.lock().unwrap().last());
+                assert!(out.iter().chain(&adjoint).all(|&v| v == 0.0), "{what}: no dependency declared, yet {out:?}");
+                zero += 1;
+            } else if by_input && modelled {
+                assert_eq!(status, Status::Ok, "{what}: {:?}", fmu.log.lock().unwrap().last());
+                // A central difference through the FMU (linear: exact up to rounding).
+                let step = 1e-2;
+                let read = |value: f64| {
+                    assert_eq!(fmu.set_f64(&[k.value_reference], &[value]), Status::Ok);
+                    fmu.get_f64(&[u.value_reference], u.elements.len())
+                };
+                let (up, down) = (read(step), read(-step));
+                read(0.0);
+                for (j, (&a, (&p, &m))) in out.iter().zip(up.iter().zip(&down)).enumerate() {
+                    let difference = (p - m) / (2.0 * step);
+                    assert!((a - difference).abs() <= 1e-7 * (1.0 + a.abs()), "{what}[{j}]: {a} vs {difference}");
+                }
+                // The adjoint with seed 1 sums the same column.
+                let sum: f64 = out.iter().sum();
+                assert!((adjoint[0] - sum).abs() <= 1e-12 * (1.0 + sum.abs()), "{what}: adjoint {adjoint:?} vs {sum}");
+                served += 1;
+            } else {
+                assert_eq!(status, Status::Error, "{what}: accepted");
+                let message = fmu.last_error();
+                assert!(message.contains("is not provided") && message.contains("docs/FMI3.md"), "{what}: {message}");
+                refused += 1;
+            }
+        }
+    }
+    assert!(zero > 0 && refused > 0, "{id}: zero {zero}, served {served}, refused {refused}");
+    // Outside the lists: a parameter as unknown, an output as known.
+    let parameter = knowns.iter().find(|k| element(k.value_reference).causality == Causality::Parameter).unwrap();
+    assert_eq!(derivative(parameter, knowns[0]).0, Status::Error, "{id}: a parameter as unknown");
+    assert!(fmu.last_error().contains("InitialUnknowns"), "{}", fmu.last_error());
+    let output = d.fmi3.variables.iter().find(|v| element(v.value_reference).causality == Causality::Output).unwrap();
+    assert_eq!(derivative(unknowns[0], output).0, Status::Error, "{id}: an output as known");
+    assert!(fmu.last_error().contains("initial = exact"), "{}", fmu.last_error());
 }

@@ -48,6 +48,11 @@ enum Call {
     EnterStepMode,
     UpdateDiscreteStates,
     EnterContinuousTimeMode,
+    /// fmi3EvaluateDiscreteStates.
+    EvaluateDiscreteStates,
+    /// fmi3GetDirectionalDerivative (or, `true`, fmi3GetAdjointDerivative) of
+    /// the Float64 variable `unknown % count` by `known % count`, seed 1.
+    Derivative(usize, usize, bool),
     /// fmi3DoStep from the current time.
     Step(f64),
     /// fmi3DoStep from the current time plus an offset (not the current time).
@@ -103,6 +108,8 @@ fn call() -> impl Strategy<Value = Call> {
         1 => Just(Call::EnterStepMode),
         1 => Just(Call::UpdateDiscreteStates),
         1 => Just(Call::EnterContinuousTimeMode),
+        1 => Just(Call::EvaluateDiscreteStates),
+        2 => (any::<usize>(), any::<usize>(), any::<bool>()).prop_map(|(u, k, a)| Call::Derivative(u, k, a)),
         3 => value().prop_map(Call::Step),
         1 => (value(), prop_oneof![Just(0.5), Just(-0.5), Just(1.0)]).prop_map(|(h, o)| Call::StepElsewhere(h, o)),
         2 => prop_oneof![Just(0.0), Just(1e-4), Just(1e-3), Just(0.004), Just(-0.5)].prop_map(Call::SetTime),
@@ -223,6 +230,65 @@ fn judge_set(d: &Description, kind: Kind, phase: Phase, v: &Var, value: f64, del
     Verdict::Legal(&[])
 }
 
+/// Why the FMU refuses a derivative in Initialization Mode that the text lists
+/// (docs/FMI3.md): a design result or initial value by a parameter.
+const NOT_PROVIDED: &[&str] = &["is not provided", "invalid parameter", "controller design failed"];
+
+/// A directional or adjoint derivative of `unknown` by `known` in `phase`
+/// (FMI 3.0 §2.2.12 for the unknowns, §2.4.8 for the knowns).
+fn judge_derivative(d: &Description, kind: Kind, phase: Phase, unknown: &Var, known: &Var) -> Verdict {
+    use Phase::*;
+    let element = |vr: u32| d.variables.by_value_reference(vr).unwrap();
+    let (u, k) = (element(unknown.vr), element(known.vr));
+    let modelled = u.causality == Causality::Output || u.derivative_of.is_some();
+    match phase {
+        Instantiated => Verdict::Forbidden("no derivatives in Instantiated"),
+        InitializationMode => {
+            if u.initial_dependencies.is_none() {
+                return Verdict::Forbidden("Initialization Mode: the unknowns are the InitialUnknowns");
+            }
+            let known_here = matches!(k.causality, Causality::Input | Causality::Independent)
+                || k.initial == Some(heli_fmu::description::Initial::Exact);
+            if !known_here {
+                return Verdict::Forbidden("Initialization Mode: the knowns are inputs and exact variables");
+            }
+            // Served: an output or state derivative by an input, and every entry
+            // its InitialUnknown's dependencies leave out (zero). The rest, the
+            // documented refusal.
+            let declared = |ue: u32, ke: u32| match &element(ue).initial_dependencies {
+                Some(heli_fmu::description::Dependencies::Only(list)) => list.contains(&ke),
+                _ => true,
+            };
+            let refused = !(k.causality == Causality::Input && modelled)
+                && unknown.elements.iter().any(|&ue| known.elements.iter().any(|&ke| declared(ue, ke)));
+            if refused {
+                Verdict::Legal(NOT_PROVIDED)
+            } else {
+                Verdict::Legal(BUILD_FAILURES)
+            }
+        }
+        _ => {
+            let me = kind == Kind::ModelExchange;
+            let is_state = |v: &heli_fmu::description::Variable| {
+                d.variables.all().iter().any(|x| x.derivative_of == Some(v.value_reference))
+            };
+            if !(u.causality == Causality::Output || u.derivative_of.is_some()) {
+                return Verdict::Forbidden("the unknowns are outputs and state derivatives");
+            }
+            if k.causality == Causality::Input || (me && is_state(k)) {
+                if u.derivative_of.is_some() && !me {
+                    return Verdict::Unspecified("a state derivative in Co-Simulation (not served)");
+                }
+                return Verdict::Legal(&[]);
+            }
+            if k.causality == Causality::Parameter {
+                return Verdict::Unspecified("a parameter as a known after initialization (not served)");
+            }
+            Verdict::Forbidden("the knowns are inputs, states and parameters")
+        }
+    }
+}
+
 fn judge_step(m: &Model, t: f64, h: f64) -> Verdict {
     if m.phase != Phase::StepMode {
         return Verdict::Forbidden("fmi3DoStep only in Step Mode");
@@ -304,9 +370,8 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         Call::ExitInitialization => {
             only(&[InitializationMode], "only in Initialization Mode", Verdict::Legal(BUILD_FAILURES))
         }
-        Call::EnterEventMode if me => {
-            only(&[EventMode, ContinuousTimeMode], "ME: from Continuous-Time Mode", Verdict::Legal(&[]))
-        }
+        // §3.2.1: Continuous-Time Mode lists fmi3EnterEventMode; Event Mode does not (§2.3.5).
+        Call::EnterEventMode if me => only(&[ContinuousTimeMode], "ME: from Continuous-Time Mode", Verdict::Legal(&[])),
         Call::EnterEventMode if events => only(&[StepMode], "CS: from Step Mode", Verdict::Legal(&[])),
         Call::EnterEventMode => Verdict::Forbidden("eventModeUsed = false"),
         Call::EnterStepMode if events => only(&[EventMode], "from Event Mode", Verdict::Legal(&[])),
@@ -316,11 +381,20 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         }
         Call::UpdateDiscreteStates => Verdict::Forbidden("no event mode"),
         Call::EnterContinuousTimeMode if me => only(&[EventMode], "from Event Mode", Verdict::Legal(&[])),
+        // §2.3.5: Event Mode only, where without providesEvaluateDiscreteStates it
+        // is ignored (the FMU's documented reading, tests/state_table_fmi3.rs).
+        Call::EvaluateDiscreteStates if me || events => only(&[EventMode], "Event Mode only", Verdict::Legal(&[])),
+        Call::EvaluateDiscreteStates => Verdict::Forbidden("no event mode"),
+        Call::Derivative(u, k, _) => match (nth(&vars.float64, *u), nth(&vars.float64, *k)) {
+            (Some(unknown), Some(known)) => judge_derivative(d, kind, phase, unknown, known),
+            _ => Verdict::Unspecified("no Float64 variable"),
+        },
         Call::Step(h) if !me => judge_step(m, m.time, *h),
         Call::StepElsewhere(h, offset) if !me => judge_step(m, m.time + offset, *h),
         Call::SetTime(dt) if me => {
             let verdict = if *dt >= 0.0 { Verdict::Legal(&[]) } else { Verdict::Unspecified("before the last event") };
-            only(&[EventMode, ContinuousTimeMode], "Continuous-Time Mode (and Event Mode, lenient)", verdict)
+            // §3.2.1: Continuous-Time Mode only.
+            only(&[ContinuousTimeMode], "Continuous-Time Mode only", verdict)
         }
         Call::SetStates(scale, delta) if me => {
             if phase != ContinuousTimeMode {
@@ -522,6 +596,22 @@ fn run(d: &'static Description, kind: Kind, calls: &[Call]) -> Vec<Status> {
                     status
                 }
                 Call::SetTime(dt) => fmi3SetTime(i, model.time + dt),
+                Call::EvaluateDiscreteStates => fmi3EvaluateDiscreteStates(i),
+                Call::Derivative(u, k, adjoint) => match (nth(&vars.float64, *u), nth(&vars.float64, *k)) {
+                    (Some(unknown), Some(known)) => {
+                        let (rows, columns) = (unknown.n(), known.n());
+                        let (n_seed, n_out) = if *adjoint { (rows, columns) } else { (columns, rows) };
+                        let seed = vec![1.0; n_seed];
+                        let mut out = vec![0.0; n_out];
+                        let (u, k, seed, out) = (&unknown.vr, &known.vr, seed.as_ptr(), out.as_mut_ptr());
+                        if *adjoint {
+                            fmi3GetAdjointDerivative(i, u, 1, k, 1, seed, n_seed, out, n_out)
+                        } else {
+                            fmi3GetDirectionalDerivative(i, u, 1, k, 1, seed, n_seed, out, n_out)
+                        }
+                    }
+                    _ => fmi3GetDirectionalDerivative(i, null(), 0, null(), 0, null(), 0, null_mut(), 0),
+                },
                 Call::SetStates(scale, delta) => {
                     let mut x = vec![0.0; nx];
                     if model.phase == Phase::ContinuousTimeMode {
@@ -741,6 +831,25 @@ fn the_model_of_the_fmi3_state_machine_judges_known_calls() {
     assert!(forbidden(Kind::CoSimulation, &at(Instantiated), &Call::GetFloat64(0, 0)));
     assert!(forbidden(Kind::CoSimulation, &at(Terminated), &Call::Terminate));
     assert!(legal(Kind::CoSimulation, &at(Terminated), &Call::Reset));
+    // FMI 3.0 §3.2.1, §2.3.5 (issue 24).
+    assert!(forbidden(Kind::ModelExchange, &at(EventMode), &Call::EnterEventMode), "already in Event Mode");
+    assert!(legal(Kind::ModelExchange, &at(ContinuousTimeMode), &Call::EnterEventMode));
+    assert!(forbidden(Kind::ModelExchange, &at(EventMode), &Call::SetTime(1e-3)), "Continuous-Time Mode only");
+    assert!(forbidden(Kind::CoSimulationWithEvents, &at(StepMode), &Call::EvaluateDiscreteStates));
+    assert!(forbidden(Kind::ModelExchange, &at(ContinuousTimeMode), &Call::EvaluateDiscreteStates));
+    assert!(legal(Kind::ModelExchange, &at(EventMode), &Call::EvaluateDiscreteStates));
+    let k = vars.float64.iter().position(|v| v.name == "K").unwrap();
+    let delta = vars.float64.iter().position(|v| v.name == "delta_lat").unwrap();
+    let judged = |m: &Model, c: &Call| judge(d, Kind::CoSimulation, &vars, m, false, c);
+    assert_eq!(judged(&at(InitializationMode), &Call::Derivative(k, q, false)), Verdict::Legal(NOT_PROVIDED));
+    assert_eq!(judged(&at(InitializationMode), &Call::Derivative(k, u_ref, true)), Verdict::Legal(BUILD_FAILURES));
+    assert_eq!(judged(&at(InitializationMode), &Call::Derivative(delta, u_ref, false)), Verdict::Legal(BUILD_FAILURES));
+    assert!(
+        forbidden(Kind::CoSimulation, &at(InitializationMode), &Call::Derivative(q, u_ref, false)),
+        "Q is no unknown"
+    );
+    assert!(forbidden(Kind::CoSimulation, &at(StepMode), &Call::Derivative(k, u_ref, false)), "K after initialization");
+    assert!(forbidden(Kind::CoSimulation, &at(Instantiated), &Call::Derivative(delta, u_ref, false)));
     let stopped = Model { phase: StepMode, stop: Some(1.0), ..Model::NEW };
     assert!(!legal(Kind::CoSimulation, &stopped, &Call::Step(2.0)), "past stopTime");
 }

@@ -271,7 +271,9 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
             legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, Terminated])
         }
         // A capability: "The FMU signals the support of fmi3EvaluateDiscreteStates
-        // via the capability flag providesEvaluateDiscreteStates", not declared.
+        // via the capability flag providesEvaluateDiscreteStates", not declared,
+        // and then f_disc "cannot be called explicitly" (§2.2.8.3). Only Event
+        // Mode lists it (§2.3.5; see DIFFERENCES).
         EvaluateDiscreteStates => Error,
         // Event Mode (Model Exchange, and Co-Simulation with event mode).
         UpdateDiscreteStates if me || events => legal(&[EventMode]),
@@ -323,15 +325,9 @@ type Difference = (F, Option<bool>, S, Expect, &'static str);
 
 const DIFFERENCES: &[Difference] = &[
     // More lenient.
-    (F::EnterEventMode, Some(true), S::EventMode, Expect::Ok,
-        "ME: Event Mode does not list fmi3EnterEventMode; the FMU accepts it (stays in Event Mode), as FMI 2.0's table did"),
-    (F::SetTime, Some(true), S::EventMode, Expect::Ok,
-        "ME: Event Mode does not list fmi3SetTime (only Continuous-Time Mode does); the FMU accepts it, as FMI 2.0's table did"),
-    (F::EvaluateDiscreteStates, None, S::InitializationMode, Expect::Ok,
-        "providesEvaluateDiscreteStates is not declared, yet the call returns fmi3OK (nothing to evaluate)"),
-    (F::EvaluateDiscreteStates, None, S::EventMode, Expect::Ok, "as above"),
-    (F::EvaluateDiscreteStates, None, S::ContinuousTimeMode, Expect::Ok, "as above"),
-    (F::EvaluateDiscreteStates, None, S::StepMode, Expect::Ok, "as above"),
+    (F::EvaluateDiscreteStates, None, S::EventMode, Expect::Ok,
+        "§2.3.5 Event Mode lists it and says that without providesEvaluateDiscreteStates the \
+         \"function is ignored\": the FMU accepts and ignores it there; every other state refuses it"),
     (F::GetNumberOfContinuousStates, Some(true), S::InitializationMode, Expect::Ok,
         "ME: only Instantiated and Event Mode list it; the FMU answers in every state (a constant)"),
     (F::GetNumberOfContinuousStates, Some(true), S::ContinuousTimeMode, Expect::Ok, "as above"),
@@ -500,16 +496,19 @@ fn ptr_mut<T>(v: &mut [T]) -> *mut T {
     }
 }
 
-/// The (unknown, known) pair of a derivative call: ME `der(x1)` by `x1`; CS an output by an input.
-fn derivative_pair(fmu: &Fmi3) -> (Vec<u32>, Vec<u32>) {
+/// The (unknown, known) pair of a derivative call legal in `s`: ME `der(x1)`
+/// by `x1` (Initialization Mode: by an input, §2.4.8: `x1` is an initial
+/// unknown there, not a known); CS an output by an input.
+fn derivative_pair(fmu: &Fmi3, s: S) -> (Vec<u32>, Vec<u32>) {
     let d = fmu.d;
+    let input = pick(d, Causality::Input, Family::Float64, false).filter(|v| v.n() == 1);
     if fmu.kind == Kind::ModelExchange {
         let state = d.variables.continuous_states()[0].value_reference;
         let der = d.variables.all().iter().find(|v| v.derivative_of == Some(state)).unwrap().value_reference;
-        return (vec![der], vec![state]);
+        let known = if s == S::InitializationMode { input.expect("an input").vr } else { state };
+        return (vec![der], vec![known]);
     }
     let output = pick(d, Causality::Output, Family::Float64, false).filter(|v| v.n() == 1);
-    let input = pick(d, Causality::Input, Family::Float64, false).filter(|v| v.n() == 1);
     match (output, input) {
         (Some(o), Some(i)) => (vec![o.vr], vec![i.vr]),
         _ => (vec![], vec![]),
@@ -716,7 +715,7 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
                 status
             }
             GetDirectionalDerivative | GetAdjointDerivative => {
-                let (unknowns, knowns) = derivative_pair(fmu);
+                let (unknowns, knowns) = derivative_pair(fmu, s);
                 let seed = vec![1.0; if f == GetDirectionalDerivative { knowns.len() } else { unknowns.len() }];
                 let mut out = vec![0.0; if f == GetDirectionalDerivative { unknowns.len() } else { knowns.len() }];
                 let call =

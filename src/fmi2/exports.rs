@@ -101,6 +101,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Some(Box::new(Fmi2Sink { callback, environment: functions.component_environment })),
             name.as_deref().unwrap_or("fmi2Instantiate"),
             boolean(logging_on),
+            Edition::Fmi2,
         );
         let refuse = |message: String| {
             logger.log(Status::Error, || format!("fmi2Instantiate: {message}"));

@@ -75,7 +75,7 @@ pub(super) unsafe fn instantiate(
         // SAFETY: a NULL name is refused below; otherwise NUL-terminated.
         let name = unsafe { text(instance_name, "instanceName") };
         let sink = log_message.map(|callback| Box::new(Fmi3Sink { callback, environment }) as Box<dyn LogSink>);
-        let logger = Logger::new(sink, name.as_deref().unwrap_or(function), boolean(logging_on));
+        let logger = Logger::new(sink, name.as_deref().unwrap_or(function), boolean(logging_on), Edition::Fmi3);
         let refuse = |message: String| {
             logger.log(Status::Error, || format!("{function}: {message}"));
             ptr::null_mut()
@@ -178,7 +178,8 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
         // providesIntermediateUpdate = false: no variable is ever updated
         // during a step, so a request for some cannot be honoured.
         if let Some(callback) = log_message {
-            let logger = Logger::new(Some(Box::new(Fmi3Sink { callback, environment })), function, true);
+            let sink = Some(Box::new(Fmi3Sink { callback, environment }) as Box<dyn LogSink>);
+            let logger = Logger::new(sink, function, boolean(logging_on), Edition::Fmi3);
             logger.log(Status::Error, || {
                 format!(
                     "{function}: {n_required_intermediate_variables} requiredIntermediateVariables were asked for, but this FMU provides no intermediate update (providesIntermediateUpdate = false)"

@@ -46,11 +46,7 @@ pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi3EvaluateDiscreteStates(instance: Fmi3Instance) -> Status {
-    unsafe {
-        call(instance, "fmi3EvaluateDiscreteStates", |i| {
-            i.require("EvaluateDiscreteStates", allowed::EVALUATE_DISCRETE_STATES)
-        })
-    }
+    unsafe { call(instance, "fmi3EvaluateDiscreteStates", |i| i.evaluate_discrete_states()) }
 }
 
 // ---------------------------------------------------------------- Co-Simulation

@@ -73,6 +73,8 @@ pub trait AnyInstance: Send {
 
     fn enter_event_mode(&mut self) -> CallResult;
     fn new_discrete_states(&mut self) -> CallResult<EventInfo>;
+    /// FMI 3.0: `fmi3EvaluateDiscreteStates` (Event Mode only).
+    fn evaluate_discrete_states(&mut self) -> CallResult;
     fn enter_continuous_time_mode(&mut self) -> CallResult;
     /// `(enterEventMode, terminateSimulation)`.
     fn completed_integrator_step(&mut self) -> CallResult<(bool, bool)>;
@@ -223,6 +225,9 @@ impl<M: Model> AnyInstance for Instance<M> {
     }
     fn new_discrete_states(&mut self) -> CallResult<EventInfo> {
         Instance::new_discrete_states(self)
+    }
+    fn evaluate_discrete_states(&mut self) -> CallResult {
+        Instance::evaluate_discrete_states(self)
     }
     fn enter_continuous_time_mode(&mut self) -> CallResult {
         Instance::enter_continuous_time_mode(self)

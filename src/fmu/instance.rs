@@ -174,20 +174,27 @@ pub mod allowed {
     // and in continuous-time mode Real ones only (SET_DISCRETE has no
     // ContinuousTimeMode; every input of these FMUs is a continuous Real).
     pub const ENTER_EVENT_MODE: &[Phase] = &[EventMode, ContinuousTimeMode];
+    /// FMI 3.0 Model Exchange: only Continuous-Time Mode lists fmi3EnterEventMode
+    /// (§3.2.1); Event Mode does not (§2.3.5), unlike FMI 2.0's table.
+    pub const ENTER_EVENT_MODE_FMI3: &[Phase] = &[ContinuousTimeMode];
     // FMI 3.0 Co-Simulation with event mode (section 4.2): from Step Mode into
     // Event Mode and back.
     pub const ENTER_EVENT_MODE_CS: &[Phase] = &[StepComplete];
     pub const ENTER_STEP_MODE: &[Phase] = &[EventMode];
     pub const UPDATE_DISCRETE_STATES: &[Phase] = &[EventMode];
-    /// `fmi3EvaluateDiscreteStates`: the discrete states change only at time
-    /// events here, so there is nothing to evaluate, but the call is legal.
     /// Scheduled Execution (FMI 3.0, section 5.2): in Clock Activation Mode.
     pub const ACTIVATE_MODEL_PARTITION: &[Phase] = &[StepComplete];
-    pub const EVALUATE_DISCRETE_STATES: &[Phase] = &[InitializationMode, EventMode, ContinuousTimeMode, StepComplete];
+    /// `fmi3EvaluateDiscreteStates`: only Event Mode lists it (FMI 3.0 §2.3.5),
+    /// where, without `providesEvaluateDiscreteStates`, the "function is ignored".
+    pub const EVALUATE_DISCRETE_STATES: &[Phase] = &[EventMode];
     pub const NEW_DISCRETE_STATES: &[Phase] = &[EventMode];
     pub const ENTER_CONTINUOUS_TIME_MODE: &[Phase] = &[EventMode];
     pub const COMPLETED_INTEGRATOR_STEP: &[Phase] = &[ContinuousTimeMode];
+    /// FMI 2.0 (section 3.2.3) lists fmi2SetTime in Event Mode too (condition
+    /// 8), as the Reference FMUs' fmi2Functions.c accepts it.
     pub const SET_TIME: &[Phase] = &[EventMode, ContinuousTimeMode];
+    /// FMI 3.0 (§3.2.1): Continuous-Time Mode only.
+    pub const SET_TIME_FMI3: &[Phase] = &[ContinuousTimeMode];
     pub const SET_CONTINUOUS_STATES: &[Phase] = &[ContinuousTimeMode];
     pub const GET_CONTINUOUS_STATES: &[Phase] = &[InitializationMode, EventMode, ContinuousTimeMode, Terminated];
     pub const GET_EVENT_INDICATORS: &[Phase] = GET_CONTINUOUS_STATES;

@@ -3,7 +3,7 @@
 //! and `fmi3SetDebugLogging`). Each edition's callback has its own C signature:
 //! the ABI wraps it in a [`LogSink`], the only part that calls C.
 
-use super::Status;
+use super::{Edition, Status};
 use crate::description::variables::log_categories;
 use std::ffi::{CStr, CString};
 
@@ -36,12 +36,27 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// Errors and warnings are reported from the start (a user wants to know why a
-    /// call failed); event messages only when `logging_on`.
-    pub fn new(sink: Option<Box<dyn LogSink>>, name: &str, logging_on: bool) -> Self {
+    /// The categories enabled at instantiation, by edition:
+    ///
+    /// - FMI 2.0: errors and warnings are reported from the start (a user wants
+    ///   to know why a call failed); event messages only when `logging_on`.
+    ///   FMI 2.0.5 §2.1.5 lets `loggingOn = fmi2False` disable "debug logging",
+    ///   and "Which LogCategories the FMU sets is unspecified"; §2.1.3 expects
+    ///   the logger to have been called before fmi2Error or fmi2Warning.
+    /// - FMI 3.0: nothing when `logging_on` is false. §2.3.1: "If loggingOn =
+    ///   fmi3False, then any logging is disabled and the logMessage callback
+    ///   function must not be called by the FMU"; §2.2.4 asks for a message
+    ///   before an error "respecting the current logging settings".
+    ///   `fmi3SetDebugLogging` turns categories on again.
+    pub fn new(sink: Option<Box<dyn LogSink>>, name: &str, logging_on: bool, edition: Edition) -> Self {
         let instance_name = CString::new(name.replace('\0', " ")).unwrap_or_default();
-        let enabled =
-            log_categories().iter().map(|(category, _)| logging_on || category.starts_with("logStatus")).collect();
+        let enabled = log_categories()
+            .iter()
+            .map(|(category, _)| match edition {
+                Edition::Fmi2 => logging_on || category.starts_with("logStatus"),
+                Edition::Fmi3 => logging_on,
+            })
+            .collect();
         Logger { sink, instance_name, enabled }
     }
 

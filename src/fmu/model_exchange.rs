@@ -77,7 +77,11 @@ impl<M: Model> Instance<M> {
     /// Into event mode: from continuous-time mode (Model Exchange) or, for FMI
     /// 3.0 Co-Simulation with event mode, from step mode.
     pub fn enter_event_mode(&mut self) -> CallResult {
-        self.require_event_mode("EnterEventMode", allowed::ENTER_EVENT_MODE, allowed::ENTER_EVENT_MODE_CS)?;
+        let exchange = match self.options.edition {
+            Edition::Fmi2 => allowed::ENTER_EVENT_MODE,
+            Edition::Fmi3 => allowed::ENTER_EVENT_MODE_FMI3,
+        };
+        self.require_event_mode("EnterEventMode", exchange, allowed::ENTER_EVENT_MODE_CS)?;
         self.phase = Phase::EventMode;
         self.logger.log(super::Status::Ok, || format!("entered event mode at t = {}", self.time()));
         Ok(())
@@ -105,6 +109,18 @@ impl<M: Model> Instance<M> {
         })
     }
 
+    /// `fmi3EvaluateDiscreteStates`: in Event Mode only (FMI 3.0 §2.3.5), of
+    /// Model Exchange or Co-Simulation with event mode. Without
+    /// `providesEvaluateDiscreteStates` the "function is ignored" there: the
+    /// discrete states change only at time events, in fmi3UpdateDiscreteStates.
+    pub fn evaluate_discrete_states(&mut self) -> CallResult {
+        self.require_event_mode(
+            "EvaluateDiscreteStates",
+            allowed::EVALUATE_DISCRETE_STATES,
+            allowed::EVALUATE_DISCRETE_STATES,
+        )
+    }
+
     /// `fmi3EnterStepMode`: FMI 3.0 Co-Simulation with event mode, back from
     /// event mode to stepping.
     pub fn enter_step_mode(&mut self) -> CallResult {
@@ -129,7 +145,11 @@ impl<M: Model> Instance<M> {
 
     #[inline]
     pub fn set_time(&mut self, time: f64) -> CallResult {
-        self.require_exchange("SetTime", allowed::SET_TIME)?;
+        let phases = match self.options.edition {
+            Edition::Fmi2 => allowed::SET_TIME,
+            Edition::Fmi3 => allowed::SET_TIME_FMI3,
+        };
+        self.require_exchange("SetTime", phases)?;
         if !time.is_finite() {
             return Err(CallError::error(format!("time = {time} is not finite")));
         }
