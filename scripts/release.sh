@@ -9,9 +9,11 @@
 #   binaries/darwin64/<id>.dylib  binaries/x86_64-darwin/<id>.dylib  universal (x86_64 + arm64), linked by Zig;
 #                                 binaries/aarch64-darwin/<id>.dylib   built, not run here
 #
-# One library per platform serves both editions (it exports fmi2* and fmi3*); the
-# universal dylib goes into both FMI 3.0 macOS folders, as each holds the
-# architecture its folder names. The libraries are built into
+# One library per platform serves both editions (it exports fmi2* and fmi3*); FMI
+# 2.0's darwin64 holds the universal dylib, and each FMI 3.0 macOS folder the thin
+# slice of its architecture, cut from it when packaging (src/package.rs,
+# darwin_slices: the bytes of the x86_64-apple-darwin and aarch64-apple-darwin
+# builds that cargo-zigbuild joined). The libraries are built into
 # target/platforms/<FMI 2.0 platform>/ and packaged, both editions, with
 # `cargo run --release -- package --platforms target/platforms`.
 #

@@ -3,7 +3,8 @@
 //! either edition of FMI ([`Edition`]): FMI 2.0 (`target/fmu/<id>.fmu`, folders
 //! linux64, win64, darwin64) or FMI 3.0 (`target/fmu/fmi3/<id>.fmu`, folders
 //! x86_64-linux, x86_64-windows, x86_64-darwin, aarch64-darwin). Both editions
-//! pack the same shared library: it exports the fmi2* and the fmi3* functions.
+//! pack the same shared library: it exports the fmi2* and the fmi3* functions
+//! (FMI 3.0's macOS folders each the thin slice of the universal dylib).
 
 use std::fmt;
 use std::fs::{self, File};
@@ -60,13 +61,13 @@ impl Edition {
         }
     }
 
-    /// The folders under `binaries/` that receive the library of `platform`.
+    /// The folders under `binaries/` that may receive the library of `platform`.
     /// FMI 3.0 (§2.5.1.4) names a platform by architecture and OS, so macOS has
     /// two: the release's darwin library is one universal (x86_64 + arm64)
-    /// dylib, and the same file serves both folders. A library built on and
-    /// for one Mac ([`Platform::host`]) holds one architecture only; packaging
-    /// it still fills both folders, and the other architecture's importer
-    /// then fails to load it.
+    /// dylib, and each folder receives the thin slice of its architecture
+    /// ([`darwin_slices`]); FMI 2.0's `darwin64` keeps the universal file. A
+    /// library built on and for one Mac ([`Platform::host`]) holds one
+    /// architecture only and fills only that architecture's folder.
     pub fn platform_folders(self, platform: Platform) -> &'static [&'static str] {
         match (self, platform) {
             (Edition::Fmi2, Platform::Linux64) => &["linux64"],
@@ -148,6 +149,94 @@ pub fn binary_entry_names(edition: Edition, platform: Platform, model_identifier
         .collect()
 }
 
+/// Mach-O: a universal ("fat") file's header (big-endian), a 64-bit thin
+/// file's (little-endian on x86_64 and arm64), and the CPU types of the two
+/// macOS architectures (`<mach/machine.h>`).
+const FAT_MAGIC: u32 = 0xCAFE_BABE;
+const MH_MAGIC_64: u32 = 0xFEED_FACF;
+const CPU_TYPE_X86_64: u32 = 0x0100_0007;
+const CPU_TYPE_ARM64: u32 = 0x0100_000C;
+
+/// The FMI 3.0 folder (§2.5.1.4) of a Mach-O CPU type.
+fn darwin_folder(cpu_type: u32) -> Option<&'static str> {
+    match cpu_type {
+        CPU_TYPE_X86_64 => Some("x86_64-darwin"),
+        CPU_TYPE_ARM64 => Some("aarch64-darwin"),
+        _ => None,
+    }
+}
+
+fn be32(bytes: &[u8], at: usize) -> Option<u32> {
+    Some(u32::from_be_bytes(bytes.get(at..at + 4)?.try_into().ok()?))
+}
+
+fn le32(bytes: &[u8], at: usize) -> Option<u32> {
+    Some(u32::from_le_bytes(bytes.get(at..at + 4)?.try_into().ok()?))
+}
+
+/// The CPU type of a thin 64-bit Mach-O file.
+fn thin_cpu_type(bytes: &[u8]) -> Option<u32> {
+    (le32(bytes, 0)? == MH_MAGIC_64).then(|| le32(bytes, 4)).flatten()
+}
+
+/// The thin Mach-O libraries in a macOS library, with the FMI 3.0 folder of
+/// each: every x86_64 and arm64 slice of a universal file (as `lipo -thin`
+/// cuts them: the bytes at the slice's offset and size), or a thin file
+/// itself. Refused: anything else, a slice outside the file or one whose own
+/// header names another CPU type.
+pub fn darwin_slices(bytes: &[u8]) -> Result<Vec<(&'static str, &[u8])>, String> {
+    if let Some(cpu) = thin_cpu_type(bytes) {
+        let folder =
+            darwin_folder(cpu).ok_or_else(|| format!("a thin Mach-O of CPU type {cpu:#x}, not x86_64 or arm64"))?;
+        return Ok(vec![(folder, bytes)]);
+    }
+    if be32(bytes, 0) != Some(FAT_MAGIC) {
+        return Err("not a Mach-O library (neither universal nor 64-bit thin)".into());
+    }
+    let count = be32(bytes, 4).ok_or("a universal Mach-O header cut short")? as usize;
+    let mut slices = Vec::new();
+    for k in 0..count {
+        let at = 8 + 20 * k;
+        let field = |n: usize| be32(bytes, at + 4 * n).ok_or_else(|| format!("fat_arch {k} cut short"));
+        let (cpu, offset, size) = (field(0)?, field(2)? as usize, field(3)? as usize);
+        let Some(folder) = darwin_folder(cpu) else { continue };
+        let slice = offset
+            .checked_add(size)
+            .and_then(|end| bytes.get(offset..end))
+            .ok_or_else(|| format!("the slice of CPU type {cpu:#x} lies outside the file"))?;
+        if thin_cpu_type(slice) != Some(cpu) {
+            return Err(format!("the slice of CPU type {cpu:#x} is not a 64-bit Mach-O of that CPU type"));
+        }
+        slices.push((folder, slice));
+    }
+    if slices.is_empty() {
+        return Err("a universal Mach-O without an x86_64 or arm64 slice".into());
+    }
+    Ok(slices)
+}
+
+/// The entries and contents the library of `platform` (its bytes) gives the
+/// `edition` archive of `model_identifier`: the same bytes in every folder,
+/// except FMI 3.0's macOS folders, each of which gets its thin slice.
+fn library_entries(
+    edition: Edition,
+    platform: Platform,
+    model_identifier: &str,
+    bytes: Vec<u8>,
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    if (edition, platform) == (Edition::Fmi3, Platform::Darwin64) {
+        let suffix = platform.suffix();
+        return Ok(darwin_slices(&bytes)?
+            .into_iter()
+            .map(|(folder, slice)| (format!("binaries/{folder}/{model_identifier}.{suffix}"), slice.to_vec()))
+            .collect());
+    }
+    Ok(binary_entry_names(edition, platform, model_identifier)
+        .into_iter()
+        .map(|entry| (entry, bytes.clone()))
+        .collect())
+}
+
 /// The linux64 entry ([`binary_entry_name_for`] with [`Platform::Linux64`]).
 pub fn binary_entry_name(model_identifier: &str) -> String {
     binary_entry_name_for(Platform::Linux64, model_identifier)
@@ -163,6 +252,8 @@ pub enum PackageError {
     Io { path: PathBuf, source: io::Error },
     /// The zip encoder failed.
     Zip { path: PathBuf, source: zip::result::ZipError },
+    /// A library is not what its platform needs (a macOS library that is no Mach-O).
+    Library { path: PathBuf, message: String },
 }
 
 impl fmt::Display for PackageError {
@@ -170,6 +261,7 @@ impl fmt::Display for PackageError {
         match self {
             PackageError::Io { path, source } => write!(f, "{}: {source}", path.display()),
             PackageError::Zip { path, source } => write!(f, "{}: zip: {source}", path.display()),
+            PackageError::Library { path, message } => write!(f, "{}: {message}", path.display()),
         }
     }
 }
@@ -179,6 +271,7 @@ impl std::error::Error for PackageError {
         match self {
             PackageError::Io { source, .. } => Some(source),
             PackageError::Zip { source, .. } => Some(source),
+            PackageError::Library { .. } => None,
         }
     }
 }
@@ -222,8 +315,8 @@ pub fn write_edition_fmu(
         .iter()
         .map(|&(platform, path)| {
             let bytes = fs::read(path).map_err(io_error(path))?;
-            let entries = binary_entry_names(edition, platform, description.model_identifier());
-            Ok(entries.into_iter().map(|entry| (entry, bytes.clone())).collect::<Vec<_>>())
+            library_entries(edition, platform, description.model_identifier(), bytes)
+                .map_err(|message| PackageError::Library { path: path.to_path_buf(), message })
         })
         .collect::<Result<Vec<_>, _>>()?
         .concat();

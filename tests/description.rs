@@ -588,19 +588,51 @@ fn fmi3_model_structure_names_fmi3_variables() {
     }
 }
 
+/// A thin 64-bit Mach-O header of `cpu` (little-endian) followed by `marker`.
+fn thin_macho(cpu: u32, marker: &str) -> Vec<u8> {
+    let mut bytes = 0xFEED_FACFu32.to_le_bytes().to_vec();
+    bytes.extend(cpu.to_le_bytes());
+    bytes.extend([0u8; 24]);
+    bytes.extend(marker.as_bytes());
+    bytes
+}
+
+/// A universal Mach-O (big-endian fat header, `lipo`'s layout) of `slices`
+/// `(cpu, bytes)`, each at a 4096-byte boundary.
+fn fat_macho(slices: &[(u32, Vec<u8>)]) -> Vec<u8> {
+    let mut bytes = 0xCAFE_BABEu32.to_be_bytes().to_vec();
+    bytes.extend((slices.len() as u32).to_be_bytes());
+    let mut offset = 4096u32;
+    for (cpu, slice) in slices {
+        for field in [*cpu, 0, offset, slice.len() as u32, 12] {
+            bytes.extend(field.to_be_bytes());
+        }
+        offset += 4096;
+    }
+    for (k, (_, slice)) in slices.iter().enumerate() {
+        bytes.resize(4096 * (k + 1), 0);
+        bytes.extend(slice);
+    }
+    bytes
+}
+
+const CPU_X86_64: u32 = 0x0100_0007;
+const CPU_ARM64: u32 = 0x0100_000C;
+
 #[test]
 fn fmi3_package_holds_its_description_and_one_library_per_fmi3_platform() {
-    // FMI 3.0 §2.5.1.4: binaries/<arch>-<os>/; the universal dylib serves both macOS folders.
+    // FMI 3.0 §2.5.1.4: binaries/<arch>-<os>/; each macOS folder holds the
+    // thin slice of its architecture, cut from the universal dylib.
     let dir = scratch_dir("fmi3");
-    let files = [
-        (Platform::Linux64, "a.so", "elf"),
-        (Platform::Win64, "b.dll", "pe"),
-        (Platform::Darwin64, "c.dylib", "macho"),
-    ];
-    for (_, name, content) in files {
-        fs::write(dir.join(name), content).unwrap();
-    }
-    let paths: Vec<_> = files.iter().map(|(p, name, _)| (*p, dir.join(name))).collect();
+    let x86 = thin_macho(CPU_X86_64, "x86_64 slice");
+    let arm = thin_macho(CPU_ARM64, "arm64 slice");
+    // A third CPU type (i386) is ignored, as FMI 3.0 has no folder for it here.
+    let universal = fat_macho(&[(CPU_X86_64, x86.clone()), (7, thin_macho(7, "i386")), (CPU_ARM64, arm.clone())]);
+    fs::write(dir.join("a.so"), "elf").unwrap();
+    fs::write(dir.join("b.dll"), "pe").unwrap();
+    fs::write(dir.join("c.dylib"), &universal).unwrap();
+    let files = [(Platform::Linux64, "a.so"), (Platform::Win64, "b.dll"), (Platform::Darwin64, "c.dylib")];
+    let paths: Vec<_> = files.iter().map(|(p, name)| (*p, dir.join(name))).collect();
     let binaries: Vec<_> = paths.iter().map(|(p, path)| (*p, path.as_path())).collect();
     let fmu = Edition::Fmi3.fmu_path(&dir, MODEL_IDENTIFIER);
     assert!(fmu.ends_with("fmi3/Helicopter.fmu"));
@@ -620,19 +652,57 @@ fn fmi3_package_holds_its_description_and_one_library_per_fmi3_platform() {
             "modelDescription.xml"
         ]
     );
-    let mut read = |name: &str| {
-        let mut text = String::new();
-        archive.by_name(name).unwrap().read_to_string(&mut text).unwrap();
-        text
+    let mut bytes = |name: &str| {
+        let mut data = Vec::new();
+        archive.by_name(name).unwrap().read_to_end(&mut data).unwrap();
+        data
     };
+    assert_eq!(bytes("binaries/x86_64-darwin/Helicopter.dylib"), x86);
+    assert_eq!(bytes("binaries/aarch64-darwin/Helicopter.dylib"), arm);
+    let mut read = |name: &str| String::from_utf8(bytes(name)).unwrap();
     assert_eq!(read("modelDescription.xml"), helicopter().fmi3.xml);
-    assert_eq!(read("binaries/x86_64-darwin/Helicopter.dylib"), "macho");
-    assert_eq!(read("binaries/aarch64-darwin/Helicopter.dylib"), "macho");
     let html = read("documentation/index.html");
     assert!(html.contains("FMI 3.0") && !html.contains("(FMI 2.0 ") && html.contains("Array variables"));
     assert!(html.contains(helicopter().fmi3.instantiation_token));
     for v in &helicopter().fmi3.variables {
         assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} not documented", v.name);
     }
+    fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn fmi3_macos_folders_take_only_what_the_library_holds() {
+    let dir = scratch_dir("fmi3-darwin");
+    let fmu = Edition::Fmi3.fmu_path(&dir, MODEL_IDENTIFIER);
+    let entries = |library: &[u8]| -> Result<Vec<(String, Vec<u8>)>, String> {
+        let path = dir.join("lib.dylib");
+        fs::write(&path, library).unwrap();
+        write_edition_fmu(helicopter(), Edition::Fmi3, &[(Platform::Darwin64, &path)], &fmu)
+            .map_err(|e| e.to_string())?;
+        let mut archive = zip::ZipArchive::new(fs::File::open(&fmu).unwrap()).unwrap();
+        let names: Vec<String> =
+            archive.file_names().map(|n| n.unwrap().into_owned()).filter(|n| n.starts_with("binaries/")).collect();
+        Ok(names
+            .into_iter()
+            .map(|n| {
+                let mut data = Vec::new();
+                archive.by_name(&n).unwrap().read_to_end(&mut data).unwrap();
+                (n, data)
+            })
+            .collect())
+    };
+    // A library built on and for one Mac (thin): only its architecture's folder.
+    let arm = thin_macho(CPU_ARM64, "arm64 only");
+    assert_eq!(entries(&arm).unwrap(), [("binaries/aarch64-darwin/Helicopter.dylib".to_string(), arm)]);
+    // Not a Mach-O, a slice outside the file, a slice of another CPU type: refused, nothing written.
+    fs::remove_file(&fmu).unwrap();
+    let error = entries(b"macho").unwrap_err();
+    assert!(error.contains("not a Mach-O library"), "{error}");
+    let mut cut = fat_macho(&[(CPU_X86_64, thin_macho(CPU_X86_64, "x"))]);
+    cut.truncate(4100);
+    assert!(entries(&cut).unwrap_err().contains("outside the file"));
+    let lying = fat_macho(&[(CPU_X86_64, thin_macho(CPU_ARM64, "arm"))]);
+    assert!(entries(&lying).unwrap_err().contains("not a 64-bit Mach-O of that CPU type"));
+    assert!(!fmu.exists(), "a refused library left an archive");
     fs::remove_dir_all(&dir).ok();
 }

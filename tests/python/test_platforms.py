@@ -7,7 +7,9 @@ loader would: no tool of the build is asked, the files are parsed here.
   44 fmi2 and 75 fmi3 functions; stripped (no .symtab, no debug sections).
 - win64 (PE): an AMD64 DLL that exports the 44 fmi2 and 75 fmi3 functions
   undecorated and nothing else, and imports only DLLs every Windows 10+ has (no MinGW runtime DLL).
-- darwin64 (Mach-O): a universal binary with x86_64 and arm64 slices, each a
+- darwin64 (Mach-O): a universal binary with x86_64 and arm64 slices (FMI 2.0's
+  ``darwin64``; FMI 3.0's ``x86_64-darwin`` and ``aarch64-darwin`` each hold the thin
+  slice of its architecture, byte for byte the slice of the universal one), each a
   dylib exporting the 119 (as `_fmi2…`, `_fmi3…`) and linked only against /usr/lib/libSystem
   and libiconv (with libcharset, its companion in /usr/lib). Zig's Mach-O linker
   ignores rustc's exported-symbols list, so each slice also exports ~2,700
@@ -18,8 +20,8 @@ Which platforms every FMU must carry: ``HELI_PLATFORMS`` (space separated),
 default all three, what ``scripts/release.sh`` packages (scripts/test.sh runs
 it before pytest). The FMUs are those of ``target/fmu/`` (FMI 2.0 platform
 folders), of ``target/fmu/fmi3/`` (FMI 3.0 platform tuples: ``x86_64-linux``,
-``x86_64-windows``, ``x86_64-darwin`` and ``aarch64-darwin``, the last two the
-same universal dylib) and those inside ``HelicopterSystem.ssp``.
+``x86_64-windows``, ``x86_64-darwin`` and ``aarch64-darwin``, the last two thin
+slices of the universal dylib) and those inside ``HelicopterSystem.ssp``.
 """
 
 from __future__ import annotations
@@ -67,8 +69,8 @@ DARWIN_RUNTIME_EXPORTS = {"___isPlatformVersionAtLeast", "___isOSVersionAtLeast"
 CPU_X86_64, CPU_ARM64 = 0x01000007, 0x0100000C
 
 
-#: FMI 3.0 platform tuples (FMI 3.0 §2.5.1.4) of each platform: the universal
-#: darwin64 dylib sits in both macOS folders.
+#: FMI 3.0 platform tuples (FMI 3.0 §2.5.1.4) of each platform: each macOS folder
+#: holds the thin slice of the universal darwin64 dylib for its architecture.
 FMI3_FOLDERS = {"linux64": ["x86_64-linux"], "win64": ["x86_64-windows"],
                 "darwin64": ["x86_64-darwin", "aarch64-darwin"]}
 
@@ -96,7 +98,9 @@ def _folders(platform: str, edition: str) -> list[str]:
     return [platform] if edition == "2.0" else FMI3_FOLDERS[platform]
 
 
-def _binaries(platform: str) -> list[tuple[str, bytes]]:
+def _binaries(platform: str, with_folder: bool = False) -> list:
+    """(label, library bytes) of every library of ``platform`` in every FMU;
+    ``with_folder``: (label, folder, model identifier, bytes)."""
     out = []
     for label, data, edition in _fmus():
         with zipfile.ZipFile(io.BytesIO(data)) as fmu:
@@ -104,7 +108,10 @@ def _binaries(platform: str) -> list[tuple[str, bytes]]:
             for folder in _folders(platform, edition):
                 entry = f"binaries/{folder}/{model_identifier.decode()}.{SUFFIX[platform]}"
                 assert entry in fmu.namelist(), f"{label} has no {entry} ({RELEASE_HINT})"
-                out.append((f"{label}!{entry}", fmu.read(entry)))
+                if with_folder:
+                    out.append((f"{label}!{entry}", folder, model_identifier.decode(), fmu.read(entry)))
+                else:
+                    out.append((f"{label}!{entry}", fmu.read(entry)))
     return out
 
 
@@ -218,21 +225,52 @@ def _macho_slice(label: str, data: bytes) -> tuple[set[str], set[str]]:
     return dylibs, exported
 
 
+def _check_slice(label: str, arch: str, data: bytes) -> None:
+    want = {"_" + f for f in FMI_FUNCTIONS}
+    dylibs, exported = _macho_slice(f"{label} [{arch}]", data)
+    assert "/usr/lib/libSystem.B.dylib" in dylibs, f"{label} [{arch}] links {sorted(dylibs)}"
+    assert dylibs <= DARWIN_DYLIBS, f"{label} [{arch}] links {sorted(dylibs - DARWIN_DYLIBS)} beyond libSystem"
+    assert want <= exported, f"{label} [{arch}]: lacks {sorted(want - exported)}"
+    unexpected = sorted(name for name in exported - want - DARWIN_RUNTIME_EXPORTS
+                        if not name.startswith(("__R", "__ZN")))
+    assert not unexpected, f"{label} [{arch}] exports non-Rust symbols that are not fmi2/fmi3 functions: {unexpected[:20]}"
+
+
+def _fat_slices(label: str, data: bytes) -> dict[int, bytes]:
+    """CPU type -> slice of a universal Mach-O, which must hold x86_64 and arm64."""
+    magic, count = struct.unpack_from(">II", data, 0)
+    assert magic == 0xCAFEBABE, f"{label}: not a universal (fat) Mach-O (magic {magic:#x})"
+    arches = [struct.unpack_from(">iiIII", data, 8 + 20 * i) for i in range(count)]
+    assert sorted(a[0] for a in arches) == sorted([CPU_X86_64, CPU_ARM64]), \
+        f"{label}: CPU types {[hex(a[0]) for a in arches]}, expected x86_64 and arm64"
+    return {cpu: data[offset:offset + size] for cpu, _sub, offset, size, _align in arches}
+
+
 @pytest.mark.skipif("darwin64" not in PLATFORMS, reason="HELI_PLATFORMS excludes darwin64")
 def test_darwin64_is_universal_and_links_only_libsystem():
-    want = {"_" + f for f in FMI_FUNCTIONS}
-    for label, data in _binaries("darwin64"):
-        magic, count = struct.unpack_from(">II", data, 0)
-        assert magic == 0xCAFEBABE, f"{label}: not a universal (fat) Mach-O (magic {magic:#x})"
-        arches = [struct.unpack_from(">iiIII", data, 8 + 20 * i) for i in range(count)]
-        assert sorted(a[0] for a in arches) == sorted([CPU_X86_64, CPU_ARM64]), \
-            f"{label}: CPU types {[hex(a[0]) for a in arches]}, expected x86_64 and arm64"
-        for cpu, _sub, offset, size, _align in arches:
-            arch = "x86_64" if cpu == CPU_X86_64 else "arm64"
-            dylibs, exported = _macho_slice(f"{label} [{arch}]", data[offset:offset + size])
-            assert "/usr/lib/libSystem.B.dylib" in dylibs, f"{label} [{arch}] links {sorted(dylibs)}"
-            assert dylibs <= DARWIN_DYLIBS, f"{label} [{arch}] links {sorted(dylibs - DARWIN_DYLIBS)} beyond libSystem"
-            assert want <= exported, f"{label} [{arch}]: lacks {sorted(want - exported)}"
-            unexpected = sorted(name for name in exported - want - DARWIN_RUNTIME_EXPORTS
-                                if not name.startswith(("__R", "__ZN")))
-            assert not unexpected, f"{label} [{arch}] exports non-Rust symbols that are not fmi2/fmi3 functions: {unexpected[:20]}"
+    """FMI 2.0 darwin64: the universal dylib, both slices checked."""
+    for label, folder, _, data in _binaries("darwin64", with_folder=True):
+        if folder != "darwin64":
+            continue
+        for cpu, data in _fat_slices(label, data).items():
+            _check_slice(label, "x86_64" if cpu == CPU_X86_64 else "arm64", data)
+
+
+@pytest.mark.skipif("darwin64" not in PLATFORMS, reason="HELI_PLATFORMS excludes darwin64")
+def test_fmi3_macos_folders_hold_the_thin_slice_of_their_architecture():
+    """FMI 3.0 §2.5.1.4: x86_64-darwin holds an x86_64 Mach-O, aarch64-darwin an arm64
+    one, each thin (not the universal file twice) and byte for byte the slice of that
+    architecture in the FMI 2.0 FMU's universal dylib."""
+    universal = {}
+    for label, folder, model_identifier, data in _binaries("darwin64", with_folder=True):
+        if folder == "darwin64" and label.startswith(f"{model_identifier}.fmu"):
+            universal[model_identifier] = _fat_slices(label, data)
+    thin = [b for b in _binaries("darwin64", with_folder=True) if b[1] != "darwin64"]
+    assert len(thin) == 2 * len(EVERY_FMU), f"{len(thin)} FMI 3.0 macOS libraries"
+    for label, folder, model_identifier, data in thin:
+        cpu = {"x86_64-darwin": CPU_X86_64, "aarch64-darwin": CPU_ARM64}[folder]
+        magic, cputype = struct.unpack_from("<Ii", data, 0)
+        assert magic == 0xFEEDFACF, f"{label}: not a thin 64-bit Mach-O (magic {magic:#x})"
+        assert cputype == cpu, f"{label}: CPU type {cputype:#x} in {folder}"
+        assert data == universal[model_identifier][cpu], f"{label}: not the {folder} slice of the universal dylib"
+        _check_slice(label, folder, data)
