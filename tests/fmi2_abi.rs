@@ -981,3 +981,130 @@ fn bad_digital_controller_parameters_are_refused_by_name() {
     assert_eq!(fmu.set("Q[1]", 1.0), Status::Ok);
     assert_eq!(fmu.set("Q[9]", 1.0), Status::Ok);
 }
+
+/// The caps on the work of one call (issue 24, docs/IMPORTERS.md "One call,
+/// bounded work"), written out here: 2.5·10⁵ noise or controller samples per
+/// step and per fmi2NewDiscreteStates, 10⁶ turbulence samples per step. At
+/// each cap the largest accepted argument is accepted (a step over cap + ½
+/// periods crosses `cap` samples), one more sample is refused with the
+/// message that names the cap, and the refusal changes nothing (the accepted
+/// call follows on the same instance). Not a timing test: the time these
+/// calls take is in BENCHMARKS.md.
+#[test]
+fn every_call_s_work_is_capped() {
+    const SAMPLES: f64 = 250_000.0;
+    const TURBULENCE: f64 = 1_000_000.0;
+    struct Case {
+        what: &'static str,
+        fmu: fn() -> &'static Description,
+        setup: &'static [(&'static str, f64)],
+        digital: bool,
+        period: f64,
+        cap: f64,
+        message: &'static str,
+    }
+    let noise: &[(&str, f64)] = &[("noise_std[1]", 0.1), ("noise_std[5]", 0.01)];
+    let fine: &[(&str, f64)] = &[("noise_std[1]", 0.1), ("noise_period", 1e-6)];
+    let cases = [
+        Case {
+            what: "HelicopterController, noise on",
+            fmu: heli_fmu::description::controller,
+            setup: noise,
+            digital: false,
+            period: 0.01,
+            cap: SAMPLES,
+            message: "noise samples (noise_period = 0.01); at most 250000 per step",
+        },
+        Case {
+            what: "Helicopter, continuous LQR, noise on",
+            fmu: helicopter,
+            setup: noise,
+            digital: false,
+            period: 0.01,
+            cap: SAMPLES,
+            message: "noise samples (noise_period = 0.01); at most 250000 per step",
+        },
+        Case {
+            what: "Helicopter, digital",
+            fmu: helicopter,
+            setup: &[],
+            digital: true,
+            period: 0.01,
+            cap: SAMPLES,
+            message: "controller samples (sample_period = 0.01); at most 250000 per step",
+        },
+        Case {
+            what: "Helicopter, digital, noise_period 1e-6 s",
+            fmu: helicopter,
+            setup: fine,
+            digital: true,
+            period: 1e-6,
+            cap: SAMPLES,
+            message: "noise samples (noise_period = 0.000001); at most 250000 per step",
+        },
+        Case {
+            what: "Turbulence",
+            fmu: heli_fmu::description::turbulence,
+            setup: &[],
+            digital: false,
+            period: 0.01,
+            cap: TURBULENCE,
+            message: "noise samples (sample_period = 0.01 s); at most 1000000 per step",
+        },
+    ];
+    for case in &cases {
+        let fmu = Fmu::of((case.fmu)());
+        for &(name, value) in case.setup {
+            assert_eq!(fmu.set(name, value), Status::Ok, "{}: {name}", case.what);
+        }
+        if case.digital {
+            assert_eq!(unsafe { fmi2SetInteger(fmu.c, &fmu.vr("controller_type"), 1, &2) }, Status::Ok);
+        }
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), Status::Ok);
+        }
+        let before = fmu.output_bits();
+        fmu.refused(fmu.step(0.0, (case.cap + 1.5) * case.period), case.message);
+        assert_eq!(fmu.output_bits(), before, "{}: the refused step changed the outputs", case.what);
+        assert_eq!(fmu.step(0.0, (case.cap + 0.5) * case.period), Status::Ok, "{}: {}", case.what, fmu.last_error());
+    }
+
+    // Model Exchange: the events and noise samples one fmi2NewDiscreteStates handles.
+    for (what, setup, period, message) in [
+        ("digital, overdue controller samples", &[][..], 0.01, "time events are overdue"),
+        ("digital, noise_period 1e-6 s, overdue noise samples", fine, 1e-6, "noise samples (noise_period = 0.000001)"),
+    ] {
+        let logger = Logger::new();
+        let c = logger.instantiate("me", FMI2_MODEL_EXCHANGE, helicopter().guid, false);
+        let vr = |name: &str| helicopter().variables.by_name(name).unwrap().value_reference;
+        let mut info = EventInfo {
+            new_discrete_states_needed: 0,
+            terminate_simulation: 0,
+            nominals_of_continuous_states_changed: 0,
+            values_of_continuous_states_changed: 0,
+            next_event_time_defined: 0,
+            next_event_time: 0.0,
+        };
+        unsafe {
+            assert_eq!(fmi2SetInteger(c, &vr("controller_type"), 1, &2), Status::Ok);
+            for &(name, value) in setup {
+                assert_eq!(fmi2SetReal(c, &vr(name), 1, &value), Status::Ok);
+            }
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(c), Status::Ok);
+            assert_eq!(fmi2NewDiscreteStates(c, &mut info), Status::Ok);
+            assert_eq!(fmi2EnterContinuousTimeMode(c), Status::Ok);
+            assert_eq!(fmi2SetTime(c, (SAMPLES + 1.5) * period), Status::Ok);
+            assert_eq!(fmi2EnterEventMode(c), Status::Ok);
+            assert_eq!(fmi2NewDiscreteStates(c, &mut info), Status::Error, "{what}");
+            let (_, _, refusal) = logger.last().unwrap();
+            assert!(refusal.contains(message) && refusal.contains("at most 250000"), "{what}: {refusal}");
+            assert_eq!(fmi2SetTime(c, (SAMPLES + 0.5) * period), Status::Ok, "{what}");
+            assert_eq!(fmi2NewDiscreteStates(c, &mut info), Status::Ok, "{what}: {:?}", logger.last());
+            fmi2FreeInstance(c);
+        }
+    }
+}

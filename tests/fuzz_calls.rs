@@ -18,7 +18,7 @@
 //!   that has no solution for the parameters set, a parameter value inside its
 //!   declared range that the documented constraint ("> 0") excludes, a step of
 //!   the unstable open loop that overflows, a step that crosses more noise or
-//!   controller samples than the documented 10⁷ per step, a start time too large
+//!   controller samples than the documented 2.5·10⁵ per step, a start time too large
 //!   to resolve the sample period, reading the gain of a continuous design that
 //!   failed where it does not act. Each reason is recognised by its message;
 //! - **unspecified**: arguments the standard does not make legal (a value

@@ -324,7 +324,8 @@ fn run(config: &Config, calls: &[Call]) {
                 }
                 Call::NewDiscreteStates => {
                     let mut info = event_info();
-                    let legal = p == Event && model.due() <= 1e7;
+                    // At most 2.5·10⁵ events at once (docs/IMPORTERS.md).
+                    let legal = p == Event && model.due() <= 2.5e5;
                     let s = fmi2NewDiscreteStates(c, &mut info);
                     if s == Status::Ok {
                         model.handle_events();

@@ -236,6 +236,21 @@ impl Simulation {
                 self.next_event()
             )));
         }
+        // The digital controller draws the noise samples up to each of its
+        // samples (they are no events of their own): as many as Co-Simulation's
+        // step would, and bounded the same way.
+        let noise_due = if self.noise_active && !self.noise_splits && self.digital.is_some() {
+            ((self.time + tolerance - self.noise.next_boundary()) / self.noise.period).max(0.0)
+        } else {
+            0.0
+        };
+        if noise_due > MAX_NOISE_SAMPLES_PER_STEP as f64 {
+            return Err(time_refused(format!(
+                "{noise_due:.3e} noise samples (noise_period = {}) are overdue at time {}; at most \
+                 {MAX_NOISE_SAMPLES_PER_STEP} are drawn at once: stop at each nextEventTime",
+                self.noise.period, self.time
+            )));
+        }
         // Bounded by the count (one event of the single source per pass), with
         // a margin for the rounding of that count.
         for _ in 0..(due as u64 + 2) {

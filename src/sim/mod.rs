@@ -85,9 +85,14 @@ pub struct Inputs {
     pub measured: [f64; N_STATES],
 }
 
-/// Most noise or controller samples one step may cross before it is refused
-/// (a huge `h` with a short period would otherwise take hours).
-pub const MAX_NOISE_SAMPLES_PER_STEP: u64 = 10_000_000;
+/// Most noise or controller samples one step may cross (and Model Exchange
+/// time events or noise samples one `fmi2NewDiscreteStates` may handle)
+/// before it is refused: each costs ~0.6–0.7 µs (thirteen normal draws and a
+/// state advance, or a controller sample), so the longest accepted call takes
+/// ~0.2 s on the test machine, ~0.4 s when it is loaded (issue 24: a call
+/// returns within about a second; docs/IMPORTERS.md, `examples/call_bounds.rs`).
+/// Was 10⁷ (5–7 s).
+pub const MAX_NOISE_SAMPLES_PER_STEP: u64 = 250_000;
 
 /// One simulated helicopter.
 #[derive(Debug, Clone)]

@@ -39,8 +39,12 @@ use snapshot::sample_start;
 /// noise's); the seed picks the start state.
 pub const TURBULENCE_SEQUENCE: u64 = 0x4845_4c49_5455_5242; // "HELITURB"
 
-/// Most sample instants one step may cross before it is refused.
-pub const MAX_SAMPLES_PER_STEP: u64 = 10_000_000;
+/// Most sample instants one step may cross before it is refused: each costs
+/// ~0.17 µs (a filter advance and three normal draws), so the longest accepted
+/// step takes ~0.2 s on the test machine, ~0.3 s when it is loaded (issue 24: a
+/// call returns within about a second; docs/IMPORTERS.md,
+/// `examples/call_bounds.rs`). Was 10⁷ (1.7 s).
+pub const MAX_SAMPLES_PER_STEP: u64 = 1_000_000;
 
 /// Why a generator could not be built, stepped or restored; the messages name
 /// the cause as an FMU user can act on it.
