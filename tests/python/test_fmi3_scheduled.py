@@ -41,7 +41,8 @@ def _instance(kind, md, unzipdir, messages):
     cls = {"se": FMU3ScheduledExecution, "cs": FMU3Slave}[kind]
     identifier = (md.scheduledExecution if kind == "se" else md.coSimulation).modelIdentifier
     fmu = cls(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=identifier, instanceName=kind)
-    fmu.instantiate(logMessage=log)
+    # loggingOn: with fmi3False an FMI 3.0 instance logs nothing, errors included (§2.3.1).
+    fmu.instantiate(loggingOn=True, logMessage=log)
     return fmu
 
 
