@@ -24,6 +24,7 @@ fn command() -> Command {
         .subcommand(analyze())
         .subcommand(campaign_command())
         .subcommand(chunk_command())
+        .subcommand(steps_command())
         .subcommands(platform_commands())
 }
 
@@ -108,6 +109,11 @@ fn campaign_command() -> Command {
                 .value_parser(value_parser!(PathBuf))
                 .help("Folder of Helicopter.fmu and Turbulence.fmu [default: package them into target/fmu/]"),
         )
+        .arg(
+            Arg::new("fresh").long("fresh").action(ArgAction::SetTrue).help(
+                "Discard a table already in --out [default: continue it if the same spec, FMUs and runner made it]",
+            ),
+        )
 }
 
 /// One dask task: the rows of a range of runs on stdout.
@@ -119,6 +125,15 @@ fn chunk_command() -> Command {
         .arg(Arg::new("first").long("first").required(true).value_parser(value_parser!(u64)))
         .arg(Arg::new("count").long("count").required(true).value_parser(value_parser!(u64)))
         .arg(Arg::new("jobs").long("jobs").value_parser(value_parser!(u64).range(1..)))
+}
+
+/// The steps of run 0 alone, on instances initialised once (BENCHMARKS.md).
+fn steps_command() -> Command {
+    Command::new("campaign-steps")
+        .hide(true)
+        .arg(Arg::new("spec").required(true).value_parser(value_parser!(PathBuf)))
+        .arg(Arg::new("fmu-dir").long("fmu-dir").required(true).value_parser(value_parser!(PathBuf)))
+        .arg(Arg::new("steps").long("steps").required(true).value_parser(value_parser!(u64).range(1..)))
 }
 
 fn jobs(m: &ArgMatches) -> usize {
@@ -150,6 +165,14 @@ pub fn dispatch() -> Result<(), String> {
             crate::cli_analyze::run(&words)
         }
         Some(("campaign", m)) => run_campaign(m),
+        Some(("campaign-steps", m)) => {
+            let (spec, _) = campaign::read_spec(m.get_one::<PathBuf>("spec").expect("required"))?;
+            let fmu_dir = m.get_one::<PathBuf>("fmu-dir").expect("required");
+            let steps = *m.get_one::<u64>("steps").expect("required");
+            let cpu = campaign::time_steps(&spec, fmu_dir, steps)?.ok_or("this platform has no CPU clock")?;
+            println!("{steps} steps in {cpu:.6} CPU s ({:.1} ns per step)", cpu / steps as f64 * 1e9);
+            Ok(())
+        }
         Some(("campaign-chunk", m)) => {
             let (spec, _) = campaign::read_spec(m.get_one::<PathBuf>("spec").expect("required"))?;
             let fmu_dir = m.get_one::<PathBuf>("fmu-dir").expect("required");
@@ -193,15 +216,16 @@ fn run_campaign(m: &ArgMatches) -> Result<(), String> {
         Some(dir) => dir.clone(),
         None => crate::target_dir()?.join("campaign").join(if name == "-" { "stdin" } else { &name }),
     };
-    let outputs = campaign::run(&spec, &text, &fmu_dir, &out, &executor)?;
-    println!(
-        "{} runs in {:.2} s ({:.1} runs/s)\nwrote {}\nwrote {}",
-        outputs.runs,
-        outputs.seconds,
-        outputs.runs as f64 / outputs.seconds.max(1e-9),
-        outputs.csv.display(),
-        outputs.summary.display()
-    );
+    let outputs = campaign::run(&spec, &text, &fmu_dir, &out, &executor, m.get_flag("fresh"))?;
+    let ran = outputs.runs - outputs.resumed;
+    if outputs.resumed > 0 {
+        println!("continued the table in {}: {} of {} runs were done", out.display(), outputs.resumed, outputs.runs);
+    }
+    println!("{ran} runs in {:.2} s ({:.1} runs/s)", outputs.seconds, ran as f64 / outputs.seconds.max(1e-9));
+    if let (Executor::Local { .. }, Some(cpu)) = (&executor, outputs.cpu_seconds) {
+        println!("{cpu:.3} CPU s for the runs ({:.1} µs per run)", cpu / ran.max(1) as f64 * 1e6);
+    }
+    println!("wrote {}\nwrote {}", outputs.csv.display(), outputs.summary_path.display());
     for plot in &outputs.plots {
         println!("wrote {}", plot.display());
     }

@@ -162,10 +162,10 @@ fn campaign_report(fmu_dir: &Path, out_dir: &Path) -> Result<(), String> {
     let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
     println!("[3/3] the uncertainty campaign: campaigns/bryson_20pct.toml, {} runs on {jobs} threads", spec.runs);
     let dir = out_dir.join("campaign");
-    let outputs = campaign::run(&spec, SPEC, fmu_dir, &dir, &campaign::Executor::Local { jobs })?;
+    // Always run anew: the report's time is the campaign's.
+    let outputs = campaign::run(&spec, SPEC, fmu_dir, &dir, &campaign::Executor::Local { jobs }, true)?;
     println!("      {} runs in {:.2} s -> {}", outputs.runs, outputs.seconds, dir.display());
-    let csv = std::fs::read_to_string(&outputs.csv).map_err(|e| format!("{}: {e}", outputs.csv.display()))?;
-    let section = campaign::summary::report_section(&campaign::summary::Table::parse(&csv), outputs.seconds, jobs);
+    let section = campaign::summary::report_section(&outputs.summary, outputs.seconds, jobs);
     let report = out_dir.join("REPORT.md");
     let mut text = std::fs::read_to_string(&report).map_err(|e| format!("{}: {e}", report.display()))?;
     text.push_str(&section);

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
 
-use super::summary::{influence, Table, KEY_METRICS};
+use super::summary::{Summary, Table, KEY_METRICS};
 
 const FAMILY: &str = "sans-serif";
 const BLUE: RGBColor = RGBColor(0, 114, 178);
@@ -15,13 +15,19 @@ fn err<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> String + '_ {
     move |e| format!("plotting {}: {e:?}", path.display())
 }
 
-/// The finite values of `name` over the stable runs.
-fn stable_values(table: &Table, name: &str) -> Vec<f64> {
-    let stable = table.column("stable").unwrap_or(&[]);
-    table
-        .column(name)
-        .map(|c| c.iter().zip(stable).filter(|(v, &s)| s == 1.0 && v.is_finite()).map(|(v, _)| *v).collect())
-        .unwrap_or_default()
+/// The finite values of `column` over the stable runs.
+fn stable_values(column: &[f64], stable: &[f64]) -> Vec<f64> {
+    column.iter().zip(stable).filter(|(v, &s)| s == 1.0 && v.is_finite()).map(|(v, _)| *v).collect()
+}
+
+/// What a histogram of `name` counts: the stable runs, or, for the settling
+/// time, the stable runs that settled (the others have no settling time).
+fn counted(name: &str, values: usize, stable_runs: usize) -> String {
+    if name == "settling_time" {
+        format!("{values} of {stable_runs} stable runs settled")
+    } else {
+        format!("{values} stable runs")
+    }
 }
 
 fn span(values: &[f64]) -> (f64, f64) {
@@ -35,21 +41,26 @@ fn span(values: &[f64]) -> (f64, f64) {
 }
 
 /// Writes `histograms.png` and `influence.png` into `dir`; returns their paths.
-pub fn write(table: &Table, dir: &Path) -> Result<Vec<PathBuf>, String> {
+pub fn write(table: &Table, summary: &Summary, dir: &Path) -> Result<Vec<PathBuf>, String> {
     crate::main_job::plots::register_font()?;
     let histograms = dir.join("histograms.png");
     draw_histograms(table, &histograms)?;
     let scatter = dir.join("influence.png");
-    draw_influence(table, &scatter)?;
+    draw_influence(table, summary, &scatter)?;
     Ok(vec![histograms, scatter])
 }
 
 fn draw_histograms(table: &Table, path: &Path) -> Result<(), String> {
     let e = err(path);
+    let mut names: Vec<&str> = KEY_METRICS.to_vec();
+    names.push("stable");
+    let mut columns = table.columns(&names)?;
+    let stable = columns.pop().flatten().unwrap_or_default();
+    let stable_runs = stable.iter().filter(|&&s| s == 1.0).count();
     let root = BitMapBackend::new(path, (1400, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(&e)?;
-    for (area, name) in root.split_evenly((2, 2)).iter().zip(KEY_METRICS) {
-        let values = stable_values(table, name);
+    for ((area, name), column) in root.split_evenly((2, 2)).iter().zip(KEY_METRICS).zip(columns) {
+        let values = stable_values(&column.unwrap_or_default(), &stable);
         let (lo, hi) = span(&values);
         const BINS: usize = 30;
         let width = (hi - lo) / BINS as f64;
@@ -59,7 +70,7 @@ fn draw_histograms(table: &Table, path: &Path) -> Result<(), String> {
         }
         let top = counts.iter().copied().max().unwrap_or(1).max(1);
         let mut chart = ChartBuilder::on(&area.margin(10, 10, 10, 10))
-            .caption(format!("{name} ({} stable runs)", values.len()), (FAMILY, 22))
+            .caption(format!("{name} ({})", counted(name, values.len(), stable_runs)), (FAMILY, 22))
             .x_label_area_size(40)
             .y_label_area_size(60)
             .build_cartesian_2d(lo..hi, 0u32..top + top / 10 + 1)
@@ -75,10 +86,9 @@ fn draw_histograms(table: &Table, path: &Path) -> Result<(), String> {
     root.present().map_err(&e)
 }
 
-fn draw_influence(table: &Table, path: &Path) -> Result<(), String> {
+fn draw_influence(table: &Table, summary: &Summary, path: &Path) -> Result<(), String> {
     let e = err(path);
-    let ranking = influence(table);
-    let top: Vec<&String> = ranking.iter().take(3).map(|(n, _, _)| n).collect();
+    let top: Vec<&String> = summary.ranking.iter().take(3).map(|(n, _, _)| n).collect();
     let metrics = ["rms_error_u", "saturated_percent"];
     let root = BitMapBackend::new(path, (1500, 900)).into_drawing_area();
     root.fill(&WHITE).map_err(&e)?;
@@ -86,13 +96,17 @@ fn draw_influence(table: &Table, path: &Path) -> Result<(), String> {
         root.draw_text("no scale was varied", &(FAMILY, 30).into_text_style(&root), (600, 440)).map_err(&e)?;
         return root.present().map_err(&e);
     }
-    let stable = table.column("stable").unwrap_or(&[]);
+    let mut names: Vec<&str> = metrics.to_vec();
+    names.push("stable");
+    names.extend(top.iter().map(|n| n.as_str()));
+    let columns: Vec<Vec<f64>> = table.columns(&names)?.into_iter().map(Option::unwrap_or_default).collect();
+    let stable = &columns[metrics.len()];
     let areas = root.split_evenly((metrics.len(), top.len()));
     for (m, metric) in metrics.iter().enumerate() {
         for (d, derivative) in top.iter().enumerate() {
             let area = &areas[m * top.len() + d];
-            let x = table.column(derivative).unwrap_or(&[]);
-            let y = table.column(metric).unwrap_or(&[]);
+            let x = &columns[metrics.len() + 1 + d];
+            let y = &columns[m];
             let stable_points: Vec<(f64, f64)> = x
                 .iter()
                 .zip(y)

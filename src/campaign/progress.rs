@@ -8,6 +8,8 @@ use std::time::{Duration, Instant};
 
 pub struct Progress {
     total: u64,
+    /// Runs already done when the bar started (a resumed campaign).
+    first: u64,
     done: AtomicU64,
     started: Instant,
     /// When the bar was last drawn; None: the bar is off.
@@ -15,12 +17,13 @@ pub struct Progress {
 }
 
 impl Progress {
-    /// A bar for `total` runs, drawn if stderr is a terminal.
-    pub fn new(total: u64) -> Self {
+    /// A bar for `total` runs of which `done` are done, drawn if stderr is a terminal.
+    pub fn new(total: u64, done: u64) -> Self {
         let on = std::io::stderr().is_terminal();
         Progress {
             total,
-            done: AtomicU64::new(0),
+            first: done,
+            done: AtomicU64::new(done),
             started: Instant::now(),
             last: on.then(|| Mutex::new(Instant::now())),
         }
@@ -28,7 +31,7 @@ impl Progress {
 
     /// Counts without drawing.
     pub fn hidden() -> Self {
-        Progress { total: 0, done: AtomicU64::new(0), started: Instant::now(), last: None }
+        Progress { total: 0, first: 0, done: AtomicU64::new(0), started: Instant::now(), last: None }
     }
 
     pub fn advance(&self, runs: u64) {
@@ -40,7 +43,7 @@ impl Progress {
         }
         *last = Instant::now();
         let elapsed = self.started.elapsed().as_secs_f64();
-        let rate = done as f64 / elapsed.max(1e-9);
+        let rate = (done - self.first) as f64 / elapsed.max(1e-9);
         let left = (self.total.saturating_sub(done)) as f64 / rate.max(1e-9);
         let width = 30;
         let filled = (width as u64 * done / self.total.max(1)) as usize;

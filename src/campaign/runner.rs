@@ -1,13 +1,23 @@
-//! One run of a campaign through the packaged FMUs' C API (the main job's
-//! importer): sample the run's parameters from its own random stream, set them
-//! on a fresh `Helicopter.fmu` instance (and a `Turbulence.fmu` one for
+//! The runs of a campaign through the packaged FMUs' C API (the main job's
+//! importer): sample a run's parameters from its own random stream, set them
+//! on a `Helicopter.fmu` instance (and a `Turbulence.fmu` one for
 //! turbulence), step to the stop time, and reduce the outputs to metrics.
+//!
+//! A run costs little more than its steps (issue 25): each thread keeps its
+//! instances for all its runs and resets them (`fmi2Reset`, FMI 2.0.5 §2.1.6)
+//! between runs instead of freeing and instantiating them, which lets the FMU
+//! reuse its controller design when the design model is the same for every
+//! run (a campaign varies the flown plant, never the design one); the value
+//! references are resolved once per thread, every parameter of a type is set
+//! in one call, and the outputs are read into buffers, so a step allocates
+//! nothing. Instances are renamed per run, so a failed run's message names
+//! it (`on instance run7`) as a fresh instance would.
 
 use super::metrics::{Accumulator, Metrics};
 use super::random::RunRandom;
 use super::spec::{Distribution, Seed, Spec};
 use crate::main_job::importer::{Fmu, Instance, VarType};
-use heli_fmu::model::layout::{GUSTS, INPUTS, N_STATES, REFERENCES, STATES};
+use heli_fmu::model::layout::{GUSTS, INPUTS, N_INPUTS, N_STATES, REFERENCES, STATES};
 use heli_fmu::model::table3::NAMES;
 use heli_fmu::sim::noise::TYPICAL_SENSOR_NOISE;
 
@@ -45,8 +55,8 @@ pub fn sample(spec: &Spec, index: u64) -> Sample {
 }
 
 /// The FMUs a run needs, loaded once per process and shared by its threads
-/// (instances are per run): `Helicopter.fmu` for the monolith, the plant and
-/// the controller for the split system, `Turbulence.fmu` for turbulence.
+/// (instances are per thread): `Helicopter.fmu` for the monolith, the plant
+/// and the controller for the split system, `Turbulence.fmu` for turbulence.
 pub struct Fmus {
     pub helicopter: Option<Fmu>,
     pub plant: Option<Fmu>,
@@ -54,12 +64,14 @@ pub struct Fmus {
     pub turbulence: Option<Fmu>,
 }
 
-/// Sets a choice by its item name, as an Enumeration (the monolith) or as
-/// the Integer the split FMUs declare it as (libcosim ignores Enumerations).
-pub fn set_choice(instance: &Instance<'_>, name: &str, item: &str) -> Result<(), String> {
+/// The value reference and the value of a choice by its item name, as an
+/// Enumeration (the monolith) or as the Integer the split FMUs declare it
+/// as (libcosim ignores Enumerations); both are set with `fmi2SetInteger`.
+pub fn choice(fmu: &Fmu, name: &str, item: &str) -> Result<(u32, i32), String> {
     use heli_fmu::description::{CONTROLLER_TYPE, FLIGHT_CONDITION, MODEL_VARIANT, WEIGHT_SET};
-    if instance.description().variable(name)?.var_type == VarType::Enumeration {
-        return instance.set_enum(name, item);
+    let variable = fmu.description.variable(name)?;
+    if variable.var_type == VarType::Enumeration {
+        return Ok((variable.value_reference, fmu.description.enum_value(name, item)?));
     }
     let ty = match name {
         "flight_condition" => &FLIGHT_CONDITION,
@@ -68,7 +80,7 @@ pub fn set_choice(instance: &Instance<'_>, name: &str, item: &str) -> Result<(),
         "controller_type" => &CONTROLLER_TYPE,
         other => return Err(format!("{other} is not a choice")),
     };
-    instance.set_integer(name, ty.value_of(item))
+    Ok((fmu.vr(name, VarType::Integer)?, ty.value_of(item)))
 }
 
 /// The commanded value of every reference input (0 unless the spec commands it).
@@ -91,100 +103,346 @@ pub fn gust_at(spec: &Spec, t: f64, gust: &mut [f64; 3]) {
     }
 }
 
-/// A `Turbulence.fmu` instance with the run's seed, if the scenario has turbulence.
-pub fn turbulence_instance<'f>(fmus: &'f Fmus, spec: &Spec, sample: &Sample) -> Result<Option<Instance<'f>>, String> {
-    let (Some(fmu), Some(t)) = (&fmus.turbulence, &spec.scenario.turbulence) else { return Ok(None) };
-    let instance = fmu.instantiate(&format!("turbulence{}", sample.index), false)?;
-    instance.set_integer("seed", sample.turbulence_seed)?;
-    instance.set_real("wind_20ft", t.wind_20ft)?;
-    instance.set_real("airspeed", t.airspeed)?;
-    instance.set_real("altitude", t.altitude)?;
-    Ok(Some(instance))
+/// Values set in one `fmi2Set*` call, in a fixed order.
+#[derive(Default)]
+pub(super) struct Batch<T> {
+    pub vrs: Vec<u32>,
+    pub values: Vec<T>,
 }
 
-/// Value references of what a run exchanges at every step.
-struct Wiring {
-    gust_in: Vec<u32>,
-    outputs: Vec<u32>,
-    saturated: u32,
-    gust_out: Vec<u32>,
+impl<T: Copy> Batch<T> {
+    pub fn push(&mut self, vr: u32, value: T) {
+        self.vrs.push(vr);
+        self.values.push(value);
+    }
+
+    pub fn len(&self) -> usize {
+        self.vrs.len()
+    }
 }
 
-/// Runs one sample; an error (a refused parameter, a failed design, a failed
-/// step) is returned as text for the run's row.
-pub fn run(fmus: &Fmus, spec: &Spec, sample: &Sample) -> Result<Metrics, String> {
-    if spec.system == "split" {
-        return super::split::run(fmus, spec, sample);
-    }
-    let s = &spec.scenario;
-    let helicopter = fmus.helicopter.as_ref().ok_or("the monolith needs Helicopter.fmu")?;
-    let heli = helicopter.instantiate(&format!("run{}", sample.index), false)?;
-    heli.set_enum("flight_condition", &s.flight_condition)?;
-    heli.set_enum("model_variant", &s.model_variant)?;
-    heli.set_enum("controller_type", &s.controller)?;
-    heli.set_enum("weights", &s.weights)?;
-    if s.controller == "digital" {
-        heli.set_real("sample_period", s.sample_period)?;
-        heli.set_integer("control_delay", s.control_delay)?;
-    }
-    heli.set_integer("noise_seed", sample.noise_seed)?;
-    if s.noise {
-        for (k, sigma) in TYPICAL_SENSOR_NOISE.iter().enumerate() {
-            heli.set_real(&format!("noise_std[{}]", k + 1), *sigma)?;
+/// Real value references of `names`.
+pub(super) fn real_vrs<S: AsRef<str>>(fmu: &Fmu, names: impl IntoIterator<Item = S>) -> Result<Vec<u32>, String> {
+    names.into_iter().map(|n| fmu.vr(n.as_ref(), VarType::Real)).collect()
+}
+
+/// The scale parameters' names, in the order of `spec.scales`.
+pub(super) fn scale_names(spec: &Spec) -> impl Iterator<Item = String> + '_ {
+    spec.scales.iter().map(|(k, _)| format!("scale_{}", NAMES[*k]))
+}
+
+/// `noise_std[1..13]`.
+pub(super) fn noise_names() -> impl Iterator<Item = String> {
+    (1..=TYPICAL_SENSOR_NOISE.len()).map(|k| format!("noise_std[{k}]"))
+}
+
+/// The instance of `slot` ready for the run named `name`: made at the first
+/// run, reset (and renamed) before each later one; a reset that fails
+/// frees it and makes a new one, as the first run did.
+pub(super) fn ready<'a, 'f>(
+    slot: &'a mut Option<Instance<'f>>,
+    fmu: &'f Fmu,
+    name: &str,
+) -> Result<&'a mut Instance<'f>, String> {
+    let reused = match slot.as_mut() {
+        Some(instance) => {
+            instance.rename(name);
+            instance.reset().is_ok()
         }
+        None => false,
+    };
+    if !reused {
+        *slot = None;
+        *slot = Some(fmu.instantiate(name, false)?);
     }
-    for ((k, _), value) in spec.scales.iter().zip(&sample.scales) {
-        heli.set_real(&format!("scale_{}", NAMES[*k]), *value)?;
+    Ok(slot.as_mut().expect("filled above"))
+}
+
+/// A thread's `Turbulence.fmu` instance, for scenarios with turbulence.
+pub(super) struct TurbulenceRunner<'f> {
+    fmu: &'f Fmu,
+    instance: Option<Instance<'f>>,
+    seed: u32,
+    reals: Batch<f64>,
+    pub gust_out: Vec<u32>,
+}
+
+impl<'f> TurbulenceRunner<'f> {
+    pub fn new(fmus: &'f Fmus, spec: &Spec) -> Result<Option<Self>, String> {
+        let (Some(fmu), Some(t)) = (&fmus.turbulence, &spec.scenario.turbulence) else { return Ok(None) };
+        let mut reals = Batch::default();
+        for (name, value) in [("wind_20ft", t.wind_20ft), ("airspeed", t.airspeed), ("altitude", t.altitude)] {
+            reals.push(fmu.vr(name, VarType::Real)?, value);
+        }
+        Ok(Some(TurbulenceRunner {
+            fmu,
+            instance: None,
+            seed: fmu.vr("seed", VarType::Integer)?,
+            reals,
+            gust_out: real_vrs(fmu, GUSTS.iter().map(|g| g.name))?,
+        }))
     }
-    let turbulence = turbulence_instance(fmus, spec, sample)?;
-    let wiring = wiring(&heli, turbulence.as_ref())?;
-    for instance in std::iter::once(&heli).chain(turbulence.as_ref()) {
-        instance.setup_experiment(0.0, Some(s.stop_time))?;
+
+    /// The instance with the run's seed and the spec's turbulence parameters.
+    pub fn prepare(&mut self, sample: &Sample) -> Result<&Instance<'f>, String> {
+        let instance = ready(&mut self.instance, self.fmu, &format!("turbulence{}", sample.index))?;
+        instance.set_integers(&[self.seed], &[sample.turbulence_seed])?;
+        instance.set_reals(&self.reals.vrs, &self.reals.values)?;
+        Ok(instance)
+    }
+
+    pub fn instance(&self) -> &Instance<'f> {
+        self.instance.as_ref().expect("prepared")
+    }
+}
+
+/// The end of a run's setup: every instance set up and initialised, the
+/// commands set in initialization mode.
+pub(super) fn initialise(
+    instances: &[&Instance<'_>],
+    commanded: &Instance<'_>,
+    commands: &Batch<f64>,
+    stop_time: Option<f64>,
+) -> Result<(), String> {
+    for instance in instances {
+        instance.setup_experiment(0.0, stop_time)?;
         instance.enter_initialization_mode()?;
     }
-    for (name, value) in &s.commands {
-        heli.set_real(name, *value)?;
+    if commands.len() > 0 {
+        commanded.set_reals(&commands.vrs, &commands.values)?;
     }
-    for instance in std::iter::once(&heli).chain(turbulence.as_ref()) {
+    for instance in instances {
         instance.exit_initialization_mode()?;
     }
-
-    let mut metrics = Accumulator::new(references(spec), s.transient, s.state_bound, s.settle_band);
-    let steps = (s.stop_time / s.step).round() as u64;
-    for n in 0..steps {
-        // t = n·h, not a running sum: no drift in the communication points.
-        let t = n as f64 * s.step;
-        let mut gust = [0.0; 3];
-        if let Some(turbulence) = &turbulence {
-            let g = turbulence.get_reals(&wiring.gust_out)?;
-            gust.copy_from_slice(&g);
-        }
-        gust_at(spec, t, &mut gust);
-        heli.set_reals(&wiring.gust_in, &gust)?;
-        heli.do_step(t, s.step)?;
-        if let Some(turbulence) = &turbulence {
-            turbulence.do_step(t, s.step)?;
-        }
-        let y = heli.get_reals(&wiring.outputs)?;
-        let saturated = heli.get_integers(&[wiring.saturated])?[0] != 0;
-        if !metrics.record((n + 1) as f64 * s.step, &y[..N_STATES], &y[N_STATES..], saturated) {
-            break;
-        }
-    }
-    Ok(metrics.finish(s.stop_time))
+    Ok(())
 }
 
-fn wiring(heli: &Instance<'_>, turbulence: Option<&Instance<'_>>) -> Result<Wiring, String> {
-    let real = |i: &Instance<'_>, name: &str| i.vr(name, VarType::Real);
-    let gust_in = GUSTS.iter().map(|g| real(heli, g.name)).collect::<Result<_, _>>()?;
-    let mut outputs: Vec<u32> = STATES.iter().map(|s| real(heli, s.name)).collect::<Result<_, _>>()?;
-    for input in INPUTS {
-        outputs.push(real(heli, &format!("delta_{}", input.name))?);
+/// The commands of the spec as one batch on `fmu`'s reference inputs.
+pub(super) fn commands(fmu: &Fmu, spec: &Spec) -> Result<Batch<f64>, String> {
+    let mut batch = Batch::default();
+    for (name, value) in &spec.scenario.commands {
+        batch.push(fmu.vr(name, VarType::Real)?, *value);
     }
-    let saturated = heli.vr("saturated_channels", VarType::Integer)?;
-    let gust_out = match turbulence {
-        Some(t) => GUSTS.iter().map(|g| real(t, g.name)).collect::<Result<_, _>>()?,
-        None => Vec::new(),
-    };
-    Ok(Wiring { gust_in, outputs, saturated, gust_out })
+    Ok(batch)
+}
+
+/// `Helicopter.fmu` prepared for the runs of one thread.
+struct Monolith<'f> {
+    fmu: &'f Fmu,
+    instance: Option<Instance<'f>>,
+    /// The choices, the delay and the noise seed (the last entry), set first.
+    integers: Batch<i32>,
+    /// The sample period, the noise levels, then the scales (from `scales_at`).
+    reals: Batch<f64>,
+    scales_at: usize,
+    commands: Batch<f64>,
+    gust_in: Vec<u32>,
+    /// The 13 states, then the 4 applied controls.
+    outputs: Vec<u32>,
+    saturated: [u32; 1],
+    y: [f64; N_STATES + N_INPUTS],
+    sat: [i32; 1],
+}
+
+impl<'f> Monolith<'f> {
+    fn new(fmu: &'f Fmu, spec: &Spec) -> Result<Self, String> {
+        let s = &spec.scenario;
+        let mut integers = Batch::default();
+        for (name, item) in [
+            ("flight_condition", &s.flight_condition),
+            ("model_variant", &s.model_variant),
+            ("controller_type", &s.controller),
+            ("weights", &s.weights),
+        ] {
+            let (vr, value) = choice(fmu, name, item)?;
+            integers.push(vr, value);
+        }
+        let mut reals = Batch::default();
+        if s.controller == "digital" {
+            reals.push(fmu.vr("sample_period", VarType::Real)?, s.sample_period);
+            integers.push(fmu.vr("control_delay", VarType::Integer)?, s.control_delay);
+        }
+        integers.push(fmu.vr("noise_seed", VarType::Integer)?, 0);
+        if s.noise {
+            for (vr, sigma) in real_vrs(fmu, noise_names())?.into_iter().zip(TYPICAL_SENSOR_NOISE) {
+                reals.push(vr, sigma);
+            }
+        }
+        let scales_at = reals.len();
+        for vr in real_vrs(fmu, scale_names(spec))? {
+            reals.push(vr, 1.0);
+        }
+        let mut outputs = real_vrs(fmu, STATES.iter().map(|x| x.name))?;
+        outputs.extend(real_vrs(fmu, INPUTS.iter().map(|i| format!("delta_{}", i.name)))?);
+        Ok(Monolith {
+            fmu,
+            instance: None,
+            integers,
+            reals,
+            scales_at,
+            commands: commands(fmu, spec)?,
+            gust_in: real_vrs(fmu, GUSTS.iter().map(|g| g.name))?,
+            outputs,
+            saturated: [fmu.vr("saturated_channels", VarType::Integer)?],
+            y: [0.0; N_STATES + N_INPUTS],
+            sat: [0],
+        })
+    }
+
+    /// Sets up and initialises the instance for `sample` (`stop_time`: the
+    /// run's, or none for [`Worker::time_steps`]).
+    fn start(
+        &mut self,
+        turbulence: Option<&mut TurbulenceRunner<'f>>,
+        sample: &Sample,
+        stop_time: Option<f64>,
+    ) -> Result<(), String> {
+        let instance = ready(&mut self.instance, self.fmu, &format!("run{}", sample.index))?;
+        let last = self.integers.len() - 1;
+        self.integers.values[last] = sample.noise_seed;
+        instance.set_integers(&self.integers.vrs, &self.integers.values)?;
+        self.reals.values[self.scales_at..].copy_from_slice(&sample.scales);
+        instance.set_reals(&self.reals.vrs, &self.reals.values)?;
+        let heli = self.instance.as_ref().expect("ready");
+        match turbulence {
+            Some(turbulence) => {
+                let gusts = turbulence.prepare(sample)?;
+                initialise(&[heli, gusts], heli, &self.commands, stop_time)
+            }
+            None => initialise(&[heli], heli, &self.commands, stop_time),
+        }
+    }
+
+    /// Step `n` (from t = n·h to (n + 1)·h), recorded; false once the run diverged.
+    #[inline]
+    fn step(
+        &mut self,
+        turbulence: Option<&TurbulenceRunner<'f>>,
+        spec: &Spec,
+        n: u64,
+        metrics: &mut Accumulator,
+    ) -> Result<bool, String> {
+        let h = spec.scenario.step;
+        // t = n·h, not a running sum: no drift in the communication points.
+        let t = n as f64 * h;
+        let heli = self.instance.as_ref().expect("started");
+        // Without turbulence and gust the gust inputs stay at their start value 0.
+        if turbulence.is_some() || spec.scenario.gust.is_some() {
+            let mut gust = [0.0; 3];
+            if let Some(turbulence) = turbulence {
+                turbulence.instance().get_reals_into(&turbulence.gust_out, &mut gust)?;
+            }
+            gust_at(spec, t, &mut gust);
+            heli.set_reals(&self.gust_in, &gust)?;
+        }
+        heli.do_step(t, h)?;
+        if let Some(turbulence) = turbulence {
+            turbulence.instance().do_step(t, h)?;
+        }
+        heli.get_reals_into(&self.outputs, &mut self.y)?;
+        heli.get_integers_into(&self.saturated, &mut self.sat)?;
+        Ok(metrics.record((n + 1) as f64 * h, &self.y[..N_STATES], &self.y[N_STATES..], self.sat[0] != 0))
+    }
+}
+
+/// The system a thread runs.
+enum System<'f> {
+    Monolith(Monolith<'f>),
+    Split(super::split::Split<'f>),
+}
+
+/// The instances and buffers one thread runs its runs with.
+pub struct Worker<'f> {
+    spec: &'f Spec,
+    fmus: &'f Fmus,
+    /// Made at the first run (again after a run that panicked).
+    prepared: Option<(System<'f>, Option<TurbulenceRunner<'f>>)>,
+}
+
+impl<'f> Worker<'f> {
+    pub fn new(fmus: &'f Fmus, spec: &'f Spec) -> Self {
+        Worker { spec, fmus, prepared: None }
+    }
+
+    fn prepare(&mut self) -> Result<&mut (System<'f>, Option<TurbulenceRunner<'f>>), String> {
+        if self.prepared.is_none() {
+            let system = if self.spec.system == "split" {
+                System::Split(super::split::Split::new(self.fmus, self.spec)?)
+            } else {
+                let fmu = self.fmus.helicopter.as_ref().ok_or("the monolith needs Helicopter.fmu")?;
+                System::Monolith(Monolith::new(fmu, self.spec)?)
+            };
+            self.prepared = Some((system, TurbulenceRunner::new(self.fmus, self.spec)?));
+        }
+        Ok(self.prepared.as_mut().expect("filled above"))
+    }
+
+    /// Runs one sample; an error (a refused parameter, a failed design, a
+    /// failed step) is returned as text for the run's row. A panic is caught
+    /// and reported as the run's error, and the instances are made anew.
+    pub fn run(&mut self, sample: &Sample) -> Result<Metrics, String> {
+        let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| self.run_unguarded(sample)));
+        result.unwrap_or_else(|_| {
+            self.prepared = None;
+            Err("the run panicked".to_string())
+        })
+    }
+
+    fn run_unguarded(&mut self, sample: &Sample) -> Result<Metrics, String> {
+        let spec = self.spec;
+        let s = &spec.scenario;
+        let mut metrics = Accumulator::new(references(spec), s.transient, s.state_bound, s.settle_band);
+        let steps = (s.stop_time / s.step).round() as u64;
+        let (system, turbulence) = self.prepare()?;
+        match system {
+            System::Monolith(m) => {
+                m.start(turbulence.as_mut(), sample, Some(s.stop_time))?;
+                for n in 0..steps {
+                    if !m.step(turbulence.as_ref(), spec, n, &mut metrics)? {
+                        break;
+                    }
+                }
+            }
+            System::Split(split) => {
+                split.start(turbulence.as_mut(), spec, sample, Some(s.stop_time))?;
+                for n in 0..steps {
+                    if !split.step(turbulence.as_ref(), spec, n, &mut metrics)? {
+                        break;
+                    }
+                }
+            }
+        }
+        Ok(metrics.finish(s.stop_time))
+    }
+
+    /// The cost of the steps alone (issue 25, BENCHMARKS.md): initialises
+    /// the instances once as for run 0, without a stop time, then does
+    /// `steps` of the same steps a run does, and returns the process's CPU
+    /// seconds spent in them (None where the platform has no CPU clock).
+    pub fn time_steps(&mut self, steps: u64) -> Result<Option<f64>, String> {
+        let spec = self.spec;
+        let s = &spec.scenario;
+        let sample = sample(spec, 0);
+        let mut metrics = Accumulator::new(references(spec), s.transient, s.state_bound, s.settle_band);
+        let (system, turbulence) = self.prepare()?;
+        let started = match system {
+            System::Monolith(m) => {
+                m.start(turbulence.as_mut(), &sample, None)?;
+                let started = super::cpu::seconds();
+                for n in 0..steps {
+                    m.step(turbulence.as_ref(), spec, n, &mut metrics)?;
+                }
+                started
+            }
+            System::Split(split) => {
+                split.start(turbulence.as_mut(), spec, &sample, None)?;
+                let started = super::cpu::seconds();
+                for n in 0..steps {
+                    split.step(turbulence.as_ref(), spec, n, &mut metrics)?;
+                }
+                started
+            }
+        };
+        Ok(super::cpu::seconds().zip(started).map(|(end, start)| end - start))
+    }
 }

@@ -5,36 +5,149 @@
 //! of each sampled scale with each metric, over the stable runs; for
 //! stability itself, the point-biserial correlation with the 0/1 outcome).
 
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+
 use super::table::fields;
 
-/// The table read back: column names and one column of numbers each (NaN for
-/// an empty or non-numeric field), plus the error messages.
+/// The table read back, a few columns at a time (issue 25): a table of 10⁶
+/// runs is about a gigabyte of text, so it is read again for each batch of
+/// columns instead of being held; the numbers are the ones the old in-memory
+/// parse gave (NaN for an empty or non-numeric field).
 pub struct Table {
+    source: Source,
     pub names: Vec<String>,
-    pub columns: Vec<Vec<f64>>,
+    rows: usize,
+    /// The first failed runs (index, message); `failed` counts them all.
     pub errors: Vec<(u64, String)>,
+    pub failed: usize,
+}
+
+enum Source {
+    File(PathBuf),
+    #[cfg(test)]
+    Text(String),
+}
+
+/// Failed runs whose message is kept for the summary.
+const ERRORS_KEPT: usize = 5;
+/// Memory for the columns of one pass over the table.
+const COLUMN_BUDGET_BYTES: usize = 64 << 20;
+
+/// Calls `f(k, field)` for every field of a CSV line; the fields are slices
+/// of the line unless it holds a quote (only an error message does).
+fn each_field(line: &str, mut f: impl FnMut(usize, &str)) {
+    if line.contains('"') {
+        for (k, field) in fields(line).iter().enumerate() {
+            f(k, field);
+        }
+    } else {
+        for (k, field) in line.split(',').enumerate() {
+            f(k, field);
+        }
+    }
 }
 
 impl Table {
-    pub fn parse(csv: &str) -> Table {
-        let mut lines = csv.lines();
-        let names: Vec<String> = lines.next().map(fields).unwrap_or_default();
-        let mut columns = vec![Vec::new(); names.len()];
-        let mut errors = Vec::new();
-        for line in lines {
-            let f = fields(line);
-            if f.get(1).map(String::as_str) == Some("error") {
-                errors.push((f[0].parse().unwrap_or(0), f.get(2).cloned().unwrap_or_default()));
-            }
-            for (c, column) in columns.iter_mut().enumerate() {
-                column.push(f.get(c).and_then(|x| x.parse().ok()).unwrap_or(f64::NAN));
-            }
-        }
-        Table { names, columns, errors }
+    /// Reads `runs.csv`'s header, counts its rows and keeps the first errors.
+    pub fn open(path: &Path) -> Result<Table, String> {
+        Table::read(Source::File(path.to_path_buf()))
     }
 
-    pub fn column(&self, name: &str) -> Option<&[f64]> {
-        self.names.iter().position(|n| n == name).map(|k| self.columns[k].as_slice())
+    /// The table of a CSV text.
+    #[cfg(test)]
+    pub fn parse(csv: &str) -> Table {
+        Table::read(Source::Text(csv.to_string())).expect("a text has no I/O errors")
+    }
+
+    fn read(source: Source) -> Result<Table, String> {
+        let mut table = Table { source, names: Vec::new(), rows: 0, errors: Vec::new(), failed: 0 };
+        let (mut names, mut rows, mut errors, mut failed) = (None, 0, Vec::new(), 0);
+        table.each_line(|line, is_header| {
+            if is_header {
+                names = Some(fields(line));
+                return;
+            }
+            rows += 1;
+            if line.split(',').nth(1) == Some("error") {
+                failed += 1;
+                if errors.len() < ERRORS_KEPT {
+                    let f = fields(line);
+                    errors.push((f[0].parse().unwrap_or(0), f.get(2).cloned().unwrap_or_default()));
+                }
+            }
+        })?;
+        (table.names, table.rows, table.errors, table.failed) = (names.unwrap_or_default(), rows, errors, failed);
+        Ok(table)
+    }
+
+    /// Calls `f(line, is_header)` for every line, as `str::lines` splits them.
+    fn each_line(&self, mut f: impl FnMut(&str, bool)) -> Result<(), String> {
+        match &self.source {
+            #[cfg(test)]
+            Source::Text(text) => {
+                for (k, line) in text.lines().enumerate() {
+                    f(line, k == 0);
+                }
+            }
+            Source::File(path) => {
+                let io = |e: std::io::Error| format!("{}: {e}", path.display());
+                let mut reader = BufReader::with_capacity(1 << 20, std::fs::File::open(path).map_err(io)?);
+                let mut line = String::new();
+                let mut first = true;
+                loop {
+                    line.clear();
+                    if reader.read_line(&mut line).map_err(io)? == 0 {
+                        break;
+                    }
+                    let text = line.strip_suffix('\n').unwrap_or(&line);
+                    f(text.strip_suffix('\r').unwrap_or(text), first);
+                    first = false;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The columns `names` (None for a name the table lacks), in one pass.
+    pub fn columns(&self, names: &[&str]) -> Result<Vec<Option<Vec<f64>>>, String> {
+        let wanted: Vec<Option<usize>> = names.iter().map(|n| self.names.iter().position(|h| h == n)).collect();
+        let mut columns: Vec<Option<Vec<f64>>> =
+            wanted.iter().map(|w| w.map(|_| Vec::with_capacity(self.rows))).collect();
+        let mut slot = vec![None; self.names.len()];
+        for (j, w) in wanted.iter().enumerate() {
+            if let Some(k) = w {
+                slot[*k] = Some(j);
+            }
+        }
+        let mut row = vec![f64::NAN; names.len()];
+        self.each_line(|line, is_header| {
+            if is_header {
+                return;
+            }
+            row.fill(f64::NAN);
+            each_field(line, |k, field| {
+                if let Some(Some(j)) = slot.get(k) {
+                    row[*j] = field.parse().unwrap_or(f64::NAN);
+                }
+            });
+            for (column, value) in columns.iter_mut().zip(&row) {
+                if let Some(column) = column {
+                    column.push(*value);
+                }
+            }
+        })?;
+        Ok(columns)
+    }
+
+    /// One column, or None if the table has none of that name.
+    pub fn column(&self, name: &str) -> Result<Option<Vec<f64>>, String> {
+        Ok(self.columns(&[name])?.pop().flatten())
+    }
+
+    /// How many columns fit in [`COLUMN_BUDGET_BYTES`] at once.
+    fn columns_per_pass(&self) -> usize {
+        (COLUMN_BUDGET_BYTES / (8 * self.rows.max(1))).max(1)
     }
 
     /// The names of the sampled scale columns.
@@ -43,7 +156,7 @@ impl Table {
     }
 
     pub fn rows(&self) -> usize {
-        self.columns.first().map_or(0, Vec::len)
+        self.rows
     }
 }
 
@@ -136,35 +249,96 @@ pub const SIGNIFICANT_Z: f64 = 3.0;
 /// The metrics the influence ranking and the plots use.
 pub const KEY_METRICS: [&str; 4] = ["rms_error_u", "saturated_percent", "max_abs_delta_lon", "settling_time"];
 
+/// What the summary, the report and the figures say, computed from the
+/// table once.
+pub struct Summary {
+    pub runs: usize,
+    /// Runs that completed (stable or not), that lost stability, and stable
+    /// runs that saturated after the transient.
+    pub completed: usize,
+    pub unstable: usize,
+    pub saturated: usize,
+    pub failed: usize,
+    pub errors: Vec<(u64, String)>,
+    /// `(metric, [5 %, 50 %, 95 %, max])` over the stable runs, in column order.
+    pub percentiles: Vec<(String, [f64; 4])>,
+    /// [`influence`]'s ranking.
+    pub ranking: Vec<(String, Vec<f64>, f64)>,
+}
+
+fn is_metric(name: &str) -> bool {
+    name.starts_with("rms_error_")
+        || name.starts_with("max_abs_delta_")
+        || name == "saturated_percent"
+        || name == "settling_time"
+}
+
+impl Summary {
+    pub fn of(table: &Table) -> Result<Summary, String> {
+        let stable = table.column("stable")?.unwrap_or_default();
+        let completed = stable.iter().filter(|s| s.is_finite()).count();
+        let unstable = stable.iter().filter(|&&s| s == 0.0).count();
+        let saturated = table.column("saturated_percent")?.map_or(0, |c| c.iter().filter(|&&s| s > 0.0).count());
+        let metrics: Vec<&str> = table.names.iter().map(String::as_str).filter(|n| is_metric(n)).collect();
+        let mut percentiles = Vec::new();
+        for batch in metrics.chunks(table.columns_per_pass()) {
+            for (name, column) in batch.iter().zip(table.columns(batch)?) {
+                let column = column.expect("a name of the table");
+                let values: Vec<f64> = column.iter().zip(&stable).filter(|(_, &s)| s == 1.0).map(|(v, _)| *v).collect();
+                percentiles.push((
+                    name.to_string(),
+                    [quantile(&values, 0.05), quantile(&values, 0.5), quantile(&values, 0.95), quantile(&values, 1.0)],
+                ));
+            }
+        }
+        Ok(Summary {
+            runs: table.rows(),
+            completed,
+            unstable,
+            saturated,
+            failed: table.failed,
+            errors: table.errors.clone(),
+            percentiles,
+            ranking: influence(table)?,
+        })
+    }
+}
+
 /// `(scale name, |correlation| with each key metric and with stability, the
 /// largest z-score of those)`, most influential first. Ranked by z-score, not
 /// by |ρ|: a metric that only some runs have (the settling time) has wider
 /// chance correlations.
-pub fn influence(table: &Table) -> Vec<(String, Vec<f64>, f64)> {
-    let mut out: Vec<(String, Vec<f64>, f64)> = table
-        .scale_names()
-        .into_iter()
-        .map(|name| {
-            let x = table.column(&name).expect("listed");
+pub fn influence(table: &Table) -> Result<Vec<(String, Vec<f64>, f64)>, String> {
+    let outcomes: Vec<&str> = KEY_METRICS.iter().copied().chain(["stable"]).collect();
+    let outcome_columns = table.columns(&outcomes)?;
+    let scales = table.scale_names();
+    let scales: Vec<&str> = scales.iter().map(String::as_str).collect();
+    // The outcome columns stay; the scales come in as many passes as the budget needs.
+    let per_pass = table.columns_per_pass().saturating_sub(outcomes.len()).max(1);
+    let mut out: Vec<(String, Vec<f64>, f64)> = Vec::new();
+    for batch in scales.chunks(per_pass) {
+        for (name, x) in batch.iter().zip(table.columns(batch)?) {
+            let x = x.expect("a name of the table");
             let mut values = Vec::new();
             let mut largest: f64 = 0.0;
-            for (metric, rank) in KEY_METRICS.iter().map(|m| (*m, true)).chain([("stable", false)]) {
-                let Some(y) = table.column(metric) else {
+            for (k, y) in outcome_columns.iter().enumerate() {
+                let Some(y) = y else {
                     values.push(f64::NAN);
                     continue;
                 };
-                let r = if rank { spearman(x, y) } else { pearson(x, y) };
-                let z = z_score(r, finite_pairs(x, y).len());
+                let rank = k < KEY_METRICS.len();
+                let r = if rank { spearman(&x, y) } else { pearson(&x, y) };
+                let z = z_score(r, finite_pairs(&x, y).len());
                 if z.is_finite() {
                     largest = largest.max(z);
                 }
                 values.push(r.abs());
             }
-            (name, values, largest)
-        })
-        .collect();
+            out.push((name.to_string(), values, largest));
+        }
+    }
     out.sort_by(|a, b| b.2.total_cmp(&a.2).then_with(|| a.0.cmp(&b.0)));
-    out
+    Ok(out)
 }
 
 fn cell(x: f64) -> String {
@@ -176,13 +350,10 @@ fn cell(x: f64) -> String {
 }
 
 /// The summary as Markdown.
-pub fn markdown(table: &Table, title: &str) -> String {
-    let n = table.rows();
-    let errors = table.errors.len();
-    let stable = table.column("stable").unwrap_or(&[]);
-    let ok = stable.iter().filter(|s| s.is_finite()).count();
-    let unstable = stable.iter().filter(|&&s| s == 0.0).count();
-    let saturated = table.column("saturated_percent").map_or(0, |c| c.iter().filter(|&&s| s > 0.0).count());
+pub fn markdown(summary: &Summary, title: &str) -> String {
+    let n = summary.runs;
+    let errors = summary.failed;
+    let (ok, unstable, saturated) = (summary.completed, summary.unstable, summary.saturated);
     let stable_runs = ok - unstable;
     let mut md = format!("# {title}\n\n{n} runs: {ok} completed, {errors} failed (their rows carry the error).\n\n");
     md.push_str("| event | runs | probability | 95 % interval (Wilson) |\n|---|---|---|---|\n");
@@ -199,24 +370,10 @@ pub fn markdown(table: &Table, title: &str) -> String {
         ));
     }
     md.push_str("\nPercentiles over the stable runs:\n\n| metric | 5 % | 50 % | 95 % | max |\n|---|---|---|---|---|\n");
-    for (name, column) in table.names.iter().zip(&table.columns) {
-        let is_metric = name.starts_with("rms_error_")
-            || name.starts_with("max_abs_delta_")
-            || name == "saturated_percent"
-            || name == "settling_time";
-        if !is_metric {
-            continue;
-        }
-        let values: Vec<f64> = column.iter().zip(stable).filter(|(_, &s)| s == 1.0).map(|(v, _)| *v).collect();
-        md.push_str(&format!(
-            "| {name} | {} | {} | {} | {} |\n",
-            cell(quantile(&values, 0.05)),
-            cell(quantile(&values, 0.5)),
-            cell(quantile(&values, 0.95)),
-            cell(quantile(&values, 1.0))
-        ));
+    for (name, [p5, p50, p95, max]) in &summary.percentiles {
+        md.push_str(&format!("| {name} | {} | {} | {} | {} |\n", cell(*p5), cell(*p50), cell(*p95), cell(*max)));
     }
-    let ranking = influence(table);
+    let ranking = &summary.ranking;
     if !ranking.is_empty() {
         md.push_str(&format!(
             "\nMost influential derivatives: |Spearman ρ| of the scale with each metric over the runs that have \
@@ -239,7 +396,7 @@ pub fn markdown(table: &Table, title: &str) -> String {
     }
     if errors > 0 {
         md.push_str("\nFailed runs (first 5):\n\n");
-        for (run, e) in table.errors.iter().take(5) {
+        for (run, e) in summary.errors.iter().take(5) {
             md.push_str(&format!("- run {run}: {e}\n"));
         }
     }
@@ -248,14 +405,12 @@ pub fn markdown(table: &Table, title: &str) -> String {
 
 /// The main job's section of `REPORT.md`: what was run, the headline in one
 /// paragraph (computed from the table), the summary and the figures.
-pub fn report_section(table: &Table, seconds: f64, jobs: usize) -> String {
-    let stable = table.column("stable").unwrap_or(&[]);
-    let ok = stable.iter().filter(|s| s.is_finite()).count();
-    let unstable = stable.iter().filter(|&&s| s == 0.0).count();
-    let saturated = table.column("saturated_percent").map_or(0, |c| c.iter().filter(|&&s| s > 0.0).count());
+pub fn report_section(summary: &Summary, seconds: f64, jobs: usize) -> String {
+    let (ok, unstable, saturated) = (summary.completed, summary.unstable, summary.saturated);
     let (lo, hi) = wilson(unstable, ok);
     let (slo, shi) = wilson(saturated, ok - unstable);
-    let top: Vec<String> = influence(table)
+    let top: Vec<String> = summary
+        .ranking
         .iter()
         .filter(|(_, _, z)| *z > SIGNIFICANT_Z)
         .take(5)
@@ -264,7 +419,7 @@ pub fn report_section(table: &Table, seconds: f64, jobs: usize) -> String {
             format!("`{}` (|ρ| up to {largest:.2}, z = {z:.1})", name.trim_start_matches("scale_"))
         })
         .collect();
-    let body = markdown(table, "");
+    let body = markdown(summary, "");
     let body = body.split_once('\n').map_or("", |(_, rest)| rest);
     format!(
         "\n## Uncertainty campaign (issue 18)\n\n\
@@ -279,7 +434,7 @@ pub fn report_section(table: &Table, seconds: f64, jobs: usize) -> String {
          scales, z > {SIGNIFICANT_Z} also happens about once in 370 tests by chance): {}.\n{body}\n\
          ![Histograms of the key metrics](campaign/histograms.png)\n\n\
          ![Key metrics against the most influential derivatives](campaign/influence.png)\n",
-        table.rows(),
+        summary.runs,
         lo,
         hi,
         ok - unstable,

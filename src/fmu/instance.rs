@@ -277,6 +277,10 @@ pub struct Instance<M: Model> {
     pub(super) inputs: M::Inputs,
     /// Built at the first need in initialization mode; dropped when a parameter changes.
     pub(super) model: Option<M>,
+    /// The model dropped last (by `fmi2Reset`, a new start time or a changed
+    /// parameter), kept only for [`Model::start_after`] to reuse its designs:
+    /// nothing of it is visible through the API.
+    pub(super) retired: Option<M>,
     /// The FMU states handed out by `fmi2GetFMUstate` / `fmi2DeSerializeFMUstate`
     /// (FMI 3.0: `fmi3GetFMUState` / `fmi3DeserializeFMUState`).
     pub(super) states: StateStore<SavedState<M>>,
@@ -315,6 +319,7 @@ impl<M: Model> Instance<M> {
             parameters,
             inputs,
             model: None,
+            retired: None,
             states: StateStore::default(),
         }
     }
@@ -392,7 +397,7 @@ impl<M: Model> Instance<M> {
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
-        self.model = None;
+        self.retire_model();
         self.logger.log(Status::Ok, || format!("startTime = {start_time}, stopTime = {stop_time:?}"));
         Ok(())
     }
@@ -429,7 +434,7 @@ impl<M: Model> Instance<M> {
     /// The running model, built from the current parameters if needed.
     pub fn model(&mut self) -> CallResult<&mut M> {
         if self.model.is_none() {
-            self.model = Some(M::start(&self.parameters, &self.inputs, self.start_time)?);
+            self.model = Some(M::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
         }
         // The branch above filled it.
         self.model.as_mut().ok_or_else(|| CallError::error("internal error: no model"))
@@ -510,6 +515,14 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Drops the running model (the next need builds it anew), keeping it
+    /// for [`Model::start_after`].
+    pub(super) fn retire_model(&mut self) {
+        if let Some(model) = self.model.take() {
+            self.retired = Some(model);
+        }
+    }
+
     pub fn terminate(&mut self) -> CallResult {
         self.require("Terminate", allowed::TERMINATE)?;
         self.phase = Phase::Terminated;
@@ -524,7 +537,7 @@ impl<M: Model> Instance<M> {
         self.start_time = 0.0;
         self.stop_time = None;
         (self.parameters, self.inputs) = start_values::<M>();
-        self.model = None;
+        self.retire_model();
         self.logger.log(Status::Ok, || "reset to the start values".into());
         Ok(())
     }

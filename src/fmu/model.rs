@@ -78,6 +78,20 @@ pub trait Model: Sized + Clone + Send + 'static {
     /// together) at `start_time`, at rest.
     fn start(parameters: &Self::Parameters, inputs: &Self::Inputs, start_time: f64) -> ModelResult<Self>;
 
+    /// As [`Model::start`], where `previous` is the model this instance ran
+    /// before (it was reset, or its parameters changed): a model may take
+    /// from it what it computed from the same parameters (designs), as long
+    /// as the result is the same as [`Model::start`]'s. Default: start anew.
+    fn start_after(
+        previous: Option<&Self>,
+        parameters: &Self::Parameters,
+        inputs: &Self::Inputs,
+        start_time: f64,
+    ) -> ModelResult<Self> {
+        let _ = previous;
+        Self::start(parameters, inputs, start_time)
+    }
+
     /// One line for the log after initialization.
     fn summary(parameters: &Self::Parameters) -> String;
 

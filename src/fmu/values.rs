@@ -168,7 +168,7 @@ impl<M: Model> Instance<M> {
         }
         if let Some(parameters) = parameters {
             if parameters != self.parameters {
-                self.model = None;
+                self.retire_model();
             }
             self.parameters = parameters;
         }

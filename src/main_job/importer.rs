@@ -96,6 +96,8 @@ extern "C" fn free_memory(ptr: *mut c_void) {
 #[derive(Default)]
 struct LogSink {
     messages: RefCell<Vec<(Fmi2Status, String)>>,
+    /// The instance's name as this importer calls it ([`Instance::rename`]).
+    name: RefCell<String>,
 }
 
 /// Text of a C string pointer, or `fallback` for NULL.
@@ -120,19 +122,15 @@ extern "C" fn logger(
     let _ = std::panic::catch_unwind(|| {
         let format = c_text(format, "");
         let message = if format == "%s" { c_text(arg, "") } else { format };
+        // SAFETY: env is NULL or the LogSink boxed by Instance::new, alive
+        // until after fmi2FreeInstance, and only touched from this thread.
+        let sink = (!env.is_null()).then(|| unsafe { &*(env as *const LogSink) });
         if status >= 1 {
-            eprintln!(
-                "  [FMU {} {}] {}: {}",
-                c_text(instance, "?"),
-                status_name(status),
-                c_text(category, "-"),
-                message
-            );
+            // The name the importer knows the instance by (the FMU's unless renamed).
+            let name = sink.map_or_else(|| c_text(instance, "?"), |s| s.name.borrow().clone());
+            eprintln!("  [FMU {name} {}] {}: {}", status_name(status), c_text(category, "-"), message);
         }
-        if !env.is_null() {
-            // SAFETY: env is the LogSink boxed by Instance::new, alive until
-            // after fmi2FreeInstance, and only touched from this thread.
-            let sink = unsafe { &*(env as *const LogSink) };
+        if let Some(sink) = sink {
             let mut messages = sink.messages.borrow_mut();
             messages.push((status, message));
             // Keep only the recent past: a long run must not grow without bound.
@@ -169,6 +167,7 @@ struct Api {
     enter_initialization_mode: ComponentFn,
     exit_initialization_mode: ComponentFn,
     terminate: ComponentFn,
+    reset: ComponentFn,
     do_step: DoStepFn,
     get_real: GetRealFn,
     set_real: SetRealFn,
@@ -230,6 +229,15 @@ impl Fmu {
         c_text(unsafe { (self.api.get_version)() }, "")
     }
 
+    /// Value reference of `name`, checking that its base type is `expected`.
+    pub fn vr(&self, name: &str, expected: VarType) -> Result<u32, String> {
+        let v = self.description.variable(name)?;
+        if v.var_type != expected {
+            return Err(format!("{name} is {:?}, not {expected:?}", v.var_type));
+        }
+        Ok(v.value_reference)
+    }
+
     /// `fmi2Instantiate` as Co-Simulation, with the resources folder as URI.
     pub fn instantiate(&self, instance_name: &str, logging_on: bool) -> Result<Instance<'_>, String> {
         Instance::new(self, instance_name, logging_on)
@@ -255,6 +263,7 @@ impl Api {
             enter_initialization_mode: sym(lib, "fmi2EnterInitializationMode")?,
             exit_initialization_mode: sym(lib, "fmi2ExitInitializationMode")?,
             terminate: sym(lib, "fmi2Terminate")?,
+            reset: sym(lib, "fmi2Reset")?,
             do_step: sym(lib, "fmi2DoStep")?,
             get_real: sym(lib, "fmi2GetReal")?,
             set_real: sym(lib, "fmi2SetReal")?,
@@ -306,7 +315,7 @@ pub struct Instance<'f> {
 
 impl<'f> Instance<'f> {
     fn new(fmu: &'f Fmu, name: &str, logging_on: bool) -> Result<Instance<'f>, String> {
-        let sink = Box::new(LogSink::default());
+        let sink = Box::new(LogSink { name: RefCell::new(name.to_string()), ..LogSink::default() });
         let callbacks = Box::new(CallbackFunctions {
             logger,
             allocate_memory,
@@ -357,11 +366,7 @@ impl<'f> Instance<'f> {
 
     /// Value reference of `name`, checking that its base type is `expected`.
     pub fn vr(&self, name: &str, expected: VarType) -> Result<u32, String> {
-        let v = self.fmu.description.variable(name)?;
-        if v.var_type != expected {
-            return Err(format!("{name} is {:?}, not {expected:?}", v.var_type));
-        }
-        Ok(v.value_reference)
+        self.fmu.vr(name, expected)
     }
 
     pub fn setup_experiment(&self, start: f64, stop: Option<f64>) -> Result<(), String> {
@@ -403,21 +408,58 @@ impl<'f> Instance<'f> {
         self.check("fmi2Terminate", status)
     }
 
+    /// `fmi2Reset`: back to the state right after `fmi2Instantiate`, every
+    /// variable at its start value (FMI 2.0.5 §2.1.6), so the instance can run
+    /// again without being freed and instantiated anew.
+    pub fn reset(&self) -> Result<(), String> {
+        // SAFETY: component is live.
+        let status = unsafe { (self.fmu.api.reset)(self.component) };
+        self.check("fmi2Reset", status)
+    }
+
+    /// Gives the instance another name in this importer's messages (an
+    /// instance reused for another run); the FMU keeps the one it was
+    /// instantiated with.
+    pub fn rename(&mut self, name: &str) {
+        name.clone_into(&mut self.name);
+        name.clone_into(&mut self.sink.name.borrow_mut());
+    }
+
     pub fn get_reals(&self, vrs: &[u32]) -> Result<Vec<f64>, String> {
         let mut values = vec![0.0; vrs.len()];
+        self.get_reals_into(vrs, &mut values)?;
+        Ok(values)
+    }
+
+    /// `fmi2GetReal` into `values` (one per value reference): no allocation.
+    pub fn get_reals_into(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), String> {
+        assert_eq!(vrs.len(), values.len());
         // SAFETY: both arrays hold vrs.len() elements.
         let status = unsafe { (self.fmu.api.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
-        self.check("fmi2GetReal", status)?;
-        Ok(values)
+        self.check("fmi2GetReal", status)
     }
 
     pub fn get_integers(&self, vrs: &[u32]) -> Result<Vec<i32>, String> {
         let mut values = vec![0; vrs.len()];
+        self.get_integers_into(vrs, &mut values)?;
+        Ok(values)
+    }
+
+    /// `fmi2GetInteger` into `values` (one per value reference): no allocation.
+    pub fn get_integers_into(&self, vrs: &[u32], values: &mut [i32]) -> Result<(), String> {
+        assert_eq!(vrs.len(), values.len());
         // SAFETY: both arrays hold vrs.len() elements.
         let status =
             unsafe { (self.fmu.api.get_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
-        self.check("fmi2GetInteger", status)?;
-        Ok(values)
+        self.check("fmi2GetInteger", status)
+    }
+
+    /// `fmi2SetInteger` of several value references at once (Integers and Enumerations).
+    pub fn set_integers(&self, vrs: &[u32], values: &[i32]) -> Result<(), String> {
+        assert_eq!(vrs.len(), values.len());
+        // SAFETY: both arrays hold vrs.len() elements.
+        let status = unsafe { (self.fmu.api.set_integer)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetInteger", status)
     }
 
     pub fn set_reals(&self, vrs: &[u32], values: &[f64]) -> Result<(), String> {

@@ -192,7 +192,14 @@ impl<T: Simulated> Model for SimulationModel<T> {
     }
 
     fn start(config: &Config, inputs: &Inputs, start_time: f64) -> ModelResult<Self> {
-        let mut sim = Simulation::new(config.clone(), start_time).map_err(|e| e.to_string())?;
+        Self::start_after(None, config, inputs, start_time)
+    }
+
+    /// Reuses `previous`'s designs when its design plant, weights and
+    /// sampling are the same ([`Simulation::new_after`]).
+    fn start_after(previous: Option<&Self>, config: &Config, inputs: &Inputs, start_time: f64) -> ModelResult<Self> {
+        let previous = previous.map(|p| &p.sim);
+        let mut sim = Simulation::new_after(previous, config.clone(), start_time).map_err(|e| e.to_string())?;
         sim.set_inputs(*inputs).map_err(|e| e.to_string())?;
         Ok(SimulationModel::new(sim))
     }

@@ -29,7 +29,7 @@ pub mod snapshot;
 pub use config::{Config, ControllerType, InvalidParameter, WeightSet};
 
 use crate::analysis;
-use crate::control::digital::digital_lqr;
+use crate::control::digital::{digital_lqr, DigitalDesign};
 use crate::control::discretize::{Discretization, DiscretizationCache, STATE_FLUSH_BELOW};
 use crate::control::lqr::lqr;
 use crate::control::tracking::{self, References, SteadyStateMap, Target, N_REFERENCES};
@@ -123,49 +123,35 @@ pub struct Simulation {
 impl Simulation {
     /// Designs the controller for `config` and starts at rest (`x = 0`) at `start_time`.
     pub fn new(config: Config, start_time: f64) -> Result<Self, SimError> {
+        Simulation::new_after(None, config, start_time)
+    }
+
+    /// As [`Simulation::new`], but the designs (continuous and digital LQR,
+    /// feedforward) are taken from `previous` when they were computed from the
+    /// same [`DesignInputs`]: the designs are deterministic functions of those,
+    /// so the result is the same bit for bit, without the Riccati equations.
+    /// An instance started again after `fmi2Reset` passes its last simulation
+    /// (a campaign's runs differ in the flown plant, not in the design one).
+    pub fn new_after(previous: Option<&Simulation>, config: Config, start_time: f64) -> Result<Self, SimError> {
         config.validate().map_err(SimError::InvalidParameter)?;
         if !start_time.is_finite() {
             return Err(SimError::InvalidStep(format!("start time {start_time} is not finite")));
         }
         schedule::check_config(&config, start_time).map_err(SimError::StartTime)?;
-        // The controller (gains, feedforward) knows the design plant; the
-        // open-loop eigenvalues are those of the flown one.
-        let plant = config.design_plant();
-        let (q_diag, r_diag) = config.weight_diagonals();
-        let q = StateWeight::from_diagonal(&SVector::from(q_diag));
-        let r = InputWeight::from_diagonal(&SVector::from(r_diag));
-        let weights = config.weights_description();
-        // The continuous design is needed only when it acts; otherwise a failure
-        // is kept and reported when its gain is read.
-        let (gain, continuous_design_error) = match lqr(&plant.a, &plant.b, &q, &r) {
-            Ok(design) => (design.k, None),
-            Err(e) => {
-                let message = format!("the continuous LQR for {weights} has no solution: {e}");
-                if config.controller_enabled && !config.is_digital() {
-                    return Err(SimError::Design(message));
-                }
-                (Gain::zeros(), Some(message))
-            }
+        let inputs = DesignInputs::of(&config);
+        let designs = match previous {
+            Some(previous) if DesignInputs::of(&previous.config) == inputs => previous.designs(),
+            _ => Designs::compute(&config, &inputs)?,
         };
-        let steady_state = SteadyStateMap::new(&plant.a, &plant.b).map_err(|e| SimError::Design(e.to_string()))?;
-        let digital = if config.is_digital() {
-            let design =
-                digital_lqr(&plant.a, &plant.b, &q, &r, config.sample_period, config.control_delay).map_err(|e| {
-                    SimError::Design(format!(
-                        "the digital LQR for {weights}, sample_period = {} s, control_delay = {}: {e}",
-                        config.sample_period,
-                        config.control_delay.samples()
-                    ))
-                })?;
-            Some(Box::new(DigitalController {
+        let Designs { gain, continuous_design_error, steady_state, digital } = designs;
+        let digital = digital.map(|design| {
+            Box::new(DigitalController {
                 design,
                 origin: start_time,
                 state: DigitalState::default(),
                 bias: ControlVector::zeros(),
-            }))
-        } else {
-            None
-        };
+            })
+        });
         let open_loop_eigenvalues = analysis::eigenvalues(&config.flown_plant().a);
         let noise = MeasurementNoise::new(config.noise_std, config.noise_period, config.noise_seed, start_time);
         let noise_active = noise.is_active();
@@ -203,6 +189,16 @@ impl Simulation {
 
     pub fn config(&self) -> &Config {
         &self.config
+    }
+
+    /// The designs of this simulation, for a [`Simulation::new_after`] with the same inputs.
+    fn designs(&self) -> Designs {
+        Designs {
+            gain: self.gain,
+            continuous_design_error: self.continuous_design_error.clone(),
+            steady_state: self.steady_state.clone(),
+            digital: self.digital.as_ref().map(|d| d.design.clone()),
+        }
     }
 
     /// The plant of the configured flight condition and variant (rebuilt from Table 3).
@@ -627,6 +623,81 @@ impl Simulation {
         let mut sim = Simulation::new(snapshot.config.clone(), snapshot.dynamic.sample_origin)?;
         sim.restore(snapshot)?;
         Ok(sim)
+    }
+}
+
+/// Everything the designs of a configuration are computed from: the design
+/// plant, the weights, which controller acts, and the sampling of the digital
+/// one. Equal inputs give equal designs (the computations are deterministic).
+#[derive(Debug, Clone, PartialEq)]
+struct DesignInputs {
+    plant: Plant,
+    q_diag: [f64; N_STATES],
+    r_diag: [f64; N_INPUTS],
+    /// Names the weights in a design failure's message.
+    weights: String,
+    controller_enabled: bool,
+    /// `(sample_period, control_delay)` when the digital controller acts.
+    digital: Option<(f64, crate::control::digital::ControlDelay)>,
+}
+
+impl DesignInputs {
+    fn of(config: &Config) -> Self {
+        let (q_diag, r_diag) = config.weight_diagonals();
+        DesignInputs {
+            plant: config.design_plant(),
+            q_diag,
+            r_diag,
+            weights: config.weights_description(),
+            controller_enabled: config.controller_enabled,
+            digital: config.is_digital().then_some((config.sample_period, config.control_delay)),
+        }
+    }
+}
+
+/// The designs of a simulation: the continuous LQR gain (or why it failed,
+/// when it does not act), the feedforward's equilibrium map, and the digital
+/// design when the digital controller acts.
+struct Designs {
+    gain: Gain,
+    continuous_design_error: Option<String>,
+    steady_state: SteadyStateMap,
+    digital: Option<DigitalDesign>,
+}
+
+impl Designs {
+    fn compute(config: &Config, inputs: &DesignInputs) -> Result<Self, SimError> {
+        // The controller (gains, feedforward) knows the design plant; the
+        // open-loop eigenvalues are those of the flown one.
+        let plant = &inputs.plant;
+        let q = StateWeight::from_diagonal(&SVector::from(inputs.q_diag));
+        let r = InputWeight::from_diagonal(&SVector::from(inputs.r_diag));
+        let weights = &inputs.weights;
+        // The continuous design is needed only when it acts; otherwise a failure
+        // is kept and reported when its gain is read.
+        let (gain, continuous_design_error) = match lqr(&plant.a, &plant.b, &q, &r) {
+            Ok(design) => (design.k, None),
+            Err(e) => {
+                let message = format!("the continuous LQR for {weights} has no solution: {e}");
+                if config.controller_enabled && !config.is_digital() {
+                    return Err(SimError::Design(message));
+                }
+                (Gain::zeros(), Some(message))
+            }
+        };
+        let steady_state = SteadyStateMap::new(&plant.a, &plant.b).map_err(|e| SimError::Design(e.to_string()))?;
+        let digital = match inputs.digital {
+            Some((sample_period, control_delay)) => {
+                Some(digital_lqr(&plant.a, &plant.b, &q, &r, sample_period, control_delay).map_err(|e| {
+                    SimError::Design(format!(
+                        "the digital LQR for {weights}, sample_period = {sample_period} s, control_delay = {}: {e}",
+                        control_delay.samples()
+                    ))
+                })?)
+            }
+            None => None,
+        };
+        Ok(Designs { gain, continuous_design_error, steady_state, digital })
     }
 }
 
