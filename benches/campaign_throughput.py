@@ -1,18 +1,25 @@
-"""Campaign throughput (issue 18, BENCHMARKS.md "Campaign throughput").
+"""Campaign cost per run (issues 18, 25; BENCHMARKS.md "Campaign throughput").
 
-Runs per second on campaigns/bench_turbulence.toml (2,000 steps of 0.01 s,
-digital Bryson controller at 100 Hz, Dryden turbulence, +-20 % on every
-derivative) for
-  (a) fmpy + dask.bag, as in fmpy's parameter-variation example: per run,
-      simulate_fmu of Turbulence.fmu, then of Helicopter.fmu with the gusts as
-      its input, on dask's multiprocessing scheduler with 2 processes;
-  (b) heli-fmu campaign --jobs 1;  (c) --jobs 2;
-  (d) heli-fmu campaign --scheduler on a 2-worker LocalCluster;
-then how the cost grows from 10^2 to 10^N runs (time, peak RSS), --jobs 2.
-(a') and the "runs per CPU second" of (b), (c) compare the CPU each run costs,
-which a busy machine disturbs less than the wall clock.
+Two scenarios, in one run of this script:
+  A  campaigns/bench_digital.toml: 10 s runs at 100 Hz (1,000 steps), digital Bryson
+     controller, no turbulence, noise off, +-30 % on every derivative;
+  B  campaigns/bench_turbulence.toml: 20 s runs (2,000 steps), digital Bryson,
+     Dryden turbulence from Turbulence.fmu, sensor noise, +-20 % on every derivative.
+For each, the CPU time per run (user + system; a busy machine stretches the wall
+clock far more than the CPU time) of
+  (1) heli-fmu campaign --jobs 1 and (2) --jobs 2 (as the campaign reports it:
+      getrusage over the runs, all threads);
+  (3) the run's steps alone: `heli-fmu campaign-steps` steps the instances of
+      run 0, initialised once, through the same step code for many runs' worth
+      of steps;
+  (4) fmpy on the same runs (the scales of the campaign's first rows): A with
+      simulate_fmu of Helicopter.fmu; B with fmpy's FMU2Slave coupling
+      Helicopter.fmu and Turbulence.fmu in a Python loop (gusts read, set,
+      both stepped, the outputs read, every step), time.process_time per run.
+Then (--million) the peak memory of a 10^6-run campaign of short runs (A with
+0.1 s runs, 10 steps), by GNU time.
 
-  .venv/bin/python benches/campaign_throughput.py [--max-exp 5] [--fmpy-runs 40]
+  .venv/bin/python benches/campaign_throughput.py [--runs 2000] [--fmpy-runs 20] [--million]
 """
 
 import argparse
@@ -29,91 +36,156 @@ import numpy as np
 REPO = pathlib.Path(__file__).resolve().parents[1]
 EXE = REPO / "target" / "release" / "heli-fmu"
 FMU_DIR = REPO / "target" / "fmu"
-SPEC = (REPO / "campaigns" / "bench_turbulence.toml").read_text()
+SCENARIOS = {"A": REPO / "campaigns" / "bench_digital.toml", "B": REPO / "campaigns" / "bench_turbulence.toml"}
 
 
-def with_runs(n):
-    return re.sub(r"(?m)^runs = \d+", f"runs = {n}", SPEC)
+def spec_text(scenario, runs):
+    return re.sub(r"(?m)^runs = \d+", f"runs = {runs}", SCENARIOS[scenario].read_text())
 
 
-def ours(runs, *extra):
-    """(seconds of the runs as heli-fmu reports them, peak RSS in MiB of the whole
-    command, its CPU seconds user + system)."""
-    with tempfile.TemporaryDirectory() as tmp:
-        spec = pathlib.Path(tmp) / "spec.toml"
-        spec.write_text(with_runs(runs))
-        done = subprocess.run(["/usr/bin/time", "-f", "PEAK_KB %M CPU %U %S", str(EXE), "campaign", str(spec),
-                               "--fmu-dir", str(FMU_DIR), "--out", tmp + "/out", *extra],
-                              capture_output=True, text=True, env=dict(os.environ, HELI_PYTHON=sys.executable))
-        if done.returncode != 0:
-            raise RuntimeError(done.stderr)
-        seconds = float(re.search(r"runs in ([0-9.]+) s", done.stdout).group(1))
-        m = re.search(r"PEAK_KB (\d+) CPU ([0-9.]+) ([0-9.]+)", done.stderr)
-        return seconds, int(m.group(1)) / 1024, float(m.group(2)) + float(m.group(3))
+def campaign(text, out, *extra, timed=False):
+    """(CPU seconds of the runs as heli-fmu reports them, peak RSS in MiB or None, the table's path)."""
+    spec = pathlib.Path(out).with_suffix(".toml")
+    spec.write_text(text)
+    prefix = ["/usr/bin/time", "-f", "PEAK_KB %M"] if timed else []
+    done = subprocess.run(prefix + [str(EXE), "campaign", str(spec), "--fmu-dir", str(FMU_DIR), "--out", str(out),
+                                    "--fresh", *extra], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(done.stderr)
+    cpu = float(re.search(r"([0-9.]+) CPU s for the runs", done.stdout).group(1))
+    peak = re.search(r"PEAK_KB (\d+)", done.stderr)
+    return cpu, (int(peak.group(1)) / 1024 if peak else None), pathlib.Path(out) / "runs.csv"
 
 
-def fmpy_run(index):
-    """One run the fmpy way (the gust recorded from Turbulence.fmu, replayed into Helicopter.fmu)."""
-    import contextlib
-    import io
+def steps_alone(text, tmp, steps):
+    spec = pathlib.Path(tmp) / "steps.toml"
+    spec.write_text(text)
+    done = subprocess.run([str(EXE), "campaign-steps", str(spec), "--fmu-dir", str(FMU_DIR), "--steps", str(steps)],
+                          capture_output=True, text=True, check=True)
+    return float(re.search(r"in ([0-9.]+) CPU s", done.stdout).group(1))
+
+
+def rows(table, count):
+    lines = table.read_text().splitlines()
+    header = lines[0].split(",")
+    return [dict(zip(header, line.split(","))) for line in lines[1:count + 1]]
+
+
+def start_values(row):
+    start = {name: float(value) for name, value in row.items() if name.startswith("scale_")}
+    start.update({"controller_type": 2, "weights": 2, "sample_period": 0.01, "control_delay": 1, "u_ref": 10.0})
+    return start
+
+
+OUTPUTS = ["u", "v", "p", "q", "phi", "theta", "a", "b", "w", "r", "r_fb", "c", "d",
+           "delta_lat", "delta_lon", "delta_ped", "delta_col"]
+
+
+def fmpy_a(row):
+    """Scenario A's run the fmpy way: simulate_fmu with the row's start values."""
     from fmpy import simulate_fmu
-    rng = np.random.default_rng(index)
-    turbulence = simulate_fmu(str(FMU_DIR / "Turbulence.fmu"), stop_time=20.0, step_size=0.01,
-                              output_interval=0.01, start_values={"seed": index + 1, "wind_20ft": 30.0},
-                              output=["u_gust", "v_gust", "w_gust"])
-    start = {f"scale_{n}": float(rng.uniform(0.8, 1.2)) for n in NAMES}
-    start.update({"controller_type": 2, "weights": 2, "sample_period": 0.01, "control_delay": 1,
-                  "u_ref": 10.0, "noise_seed": index + 1})
-    with contextlib.redirect_stdout(io.StringIO()):  # fmpy names every input the signal lacks
-        result = simulate_fmu(str(FMU_DIR / "Helicopter.fmu"), stop_time=20.0, step_size=0.01,
-                              output_interval=0.01, start_values=start, input=turbulence,
-                              output=["u", "delta_lat", "delta_lon", "delta_ped", "delta_col"])
-    return float(np.abs(result["delta_lon"]).max())
+    simulate_fmu(str(FMU_DIR / "Helicopter.fmu"), start_time=0.0, stop_time=10.0, step_size=0.01,
+                 output_interval=0.01, start_values=start_values(row), output=OUTPUTS + ["saturated_channels"])
 
 
-NAMES = ["Xu", "Yv", "Lb", "Ma", "Zw", "Nr", "Zcol", "Nped", "Alon", "Blat"]
+class Coupled:
+    """Scenario B the fmpy way: both FMUs as FMU2Slave, coupled in a Python loop."""
+
+    def __init__(self, tmp):
+        from fmpy import extract, read_model_description
+        self.parts = {}
+        for name in ("Helicopter", "Turbulence"):
+            path = str(FMU_DIR / f"{name}.fmu")
+            md = read_model_description(path)
+            self.parts[name] = (md, extract(path, unzipdir=os.path.join(tmp, name)),
+                                {v.name: v.valueReference for v in md.modelVariables})
+
+    def run(self, row, index):
+        from fmpy.fmi2 import FMU2Slave
+        (hmd, hdir, hvr), (tmd, tdir, tvr) = self.parts["Helicopter"], self.parts["Turbulence"]
+        heli = FMU2Slave(guid=hmd.guid, unzipDirectory=hdir, modelIdentifier=hmd.coSimulation.modelIdentifier,
+                         instanceName=f"run{index}")
+        gusts = FMU2Slave(guid=tmd.guid, unzipDirectory=tdir, modelIdentifier=tmd.coSimulation.modelIdentifier,
+                          instanceName=f"turbulence{index}")
+        heli.instantiate()
+        gusts.instantiate()
+        start = start_values(row)
+        start.pop("u_ref")
+        start["noise_seed"] = int(row["noise_seed"])
+        # sim::noise::TYPICAL_SENSOR_NOISE, as the campaign sets it.
+        for k, sigma in enumerate([0.1, 0.1, 0.005, 0.005, 0.002, 0.002, 0.001, 0.001, 0.1, 0.005, 0.001, 0.001,
+                                   0.001]):
+            start[f"noise_std[{k + 1}]"] = sigma
+        ints = {n: int(v) for n, v in start.items() if n in ("controller_type", "weights", "control_delay", "noise_seed")}
+        heli.setInteger([hvr[n] for n in ints], list(ints.values()))
+        reals = {n: v for n, v in start.items() if n not in ints}
+        heli.setReal([hvr[n] for n in reals], list(reals.values()))
+        gusts.setInteger([tvr["seed"]], [int(row["turbulence_seed"])])
+        gusts.setReal([tvr["wind_20ft"]], [30.0])
+        for fmu in (heli, gusts):
+            fmu.setupExperiment(startTime=0.0, stopTime=20.0)
+            fmu.enterInitializationMode()
+        heli.setReal([hvr["u_ref"]], [10.0])
+        for fmu in (heli, gusts):
+            fmu.exitInitializationMode()
+        gust_out = [tvr[n] for n in ("u_gust", "v_gust", "w_gust")]
+        gust_in = [hvr[n] for n in ("u_gust", "v_gust", "w_gust")]
+        outputs = [hvr[n] for n in OUTPUTS]
+        saturated = [hvr["saturated_channels"]]
+        for n in range(2000):
+            t = n * 0.01
+            heli.setReal(gust_in, gusts.getReal(gust_out))
+            heli.doStep(t, 0.01)
+            gusts.doStep(t, 0.01)
+            heli.getReal(outputs)
+            heli.getInteger(saturated)
+        heli.terminate()
+        gusts.terminate()
+        heli.freeInstance()
+        gusts.freeInstance()
 
 
-def fmpy_dask(runs):
-    import dask.bag as db
-    t0 = time.perf_counter()
-    db.from_sequence(range(runs), npartitions=2 * 4).map(fmpy_run).compute(scheduler="processes", num_workers=2)
-    return time.perf_counter() - t0
+def per_run_cpu(function, items):
+    function(*items[0])  # warm-up (imports, first load)
+    start = time.process_time()
+    for item in items[1:]:
+        function(*item)
+    return (time.process_time() - start) / (len(items) - 1)
 
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("--max-exp", type=int, default=5)
-    parser.add_argument("--fmpy-runs", type=int, default=40)
     parser.add_argument("--runs", type=int, default=2000)
+    parser.add_argument("--fmpy-runs", type=int, default=20)
+    parser.add_argument("--million", action="store_true")
     args = parser.parse_args()
-    print(f"## campaign throughput, {os.cpu_count()} cores, load average {os.getloadavg()}, {args.runs} runs for (b)-(d), "
-          f"{args.fmpy_runs} for (a)")
-    a = args.fmpy_runs / fmpy_dask(args.fmpy_runs)
-    print(f"(a) fmpy + dask.bag, 2 processes: {a:.1f} runs/s")
-    cpu0 = time.process_time()
-    for index in range(5):
-        fmpy_run(index)
-    print(f"(a') fmpy alone, one process: {5 / (time.process_time() - cpu0):.2f} runs per CPU second")
-    seconds, _, cpu = ours(args.runs, "--jobs", "1")
-    b = args.runs / seconds
-    print(f"(b) heli-fmu campaign --jobs 1:    {b:.1f} runs/s  ({b / a:.1f}x (a)); "
-          f"{args.runs / cpu:.1f} runs per CPU second")
-    seconds, _, cpu = ours(args.runs, "--jobs", "2")
-    c = args.runs / seconds
-    print(f"(c) heli-fmu campaign --jobs 2:    {c:.1f} runs/s  ({c / b:.2f}x (b)); "
-          f"{args.runs / cpu:.1f} runs per CPU second")
-    from distributed import LocalCluster
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0") as cluster:
-        ours(40, "--scheduler", cluster.scheduler_address, "--chunk", "20")  # warm the workers
-        d = args.runs / ours(args.runs, "--scheduler", cluster.scheduler_address, "--chunk", "100")[0]
-    print(f"(d) heli-fmu campaign, dask 2 workers: {d:.1f} runs/s  ({d / c:.2f}x (c))")
-    print(f"load average after the runs: {os.getloadavg()}")
-    print("## cost against the number of runs (--jobs 2)")
-    for e in range(2, args.max_exp + 1):
-        seconds, peak, cpu = ours(10 ** e, "--jobs", "2")
-        print(f"10^{e} runs: {seconds:.2f} s ({10 ** e / seconds:.0f} runs/s), {cpu:.1f} CPU s, "
-              f"peak RSS {peak:.0f} MiB, load average {os.getloadavg()[0]:.1f}")
+    print(f"## campaign cost per run, {os.cpu_count()} cores, load average {os.getloadavg()}, "
+          f"{args.runs} campaign runs, {args.fmpy_runs} fmpy runs")
+    with tempfile.TemporaryDirectory() as tmp:
+        for scenario, steps in (("A", 1000), ("B", 2000)):
+            text = spec_text(scenario, args.runs)
+            one, _, table = campaign(text, f"{tmp}/{scenario}1", "--jobs", "1")
+            two, _, _ = campaign(text, f"{tmp}/{scenario}2", "--jobs", "2")
+            alone = steps_alone(text, tmp, steps * args.runs)
+            sample = rows(table, args.fmpy_runs + 1)
+            if scenario == "A":
+                fmpy = per_run_cpu(fmpy_a, [(row,) for row in sample])
+            else:
+                coupled = Coupled(tmp)
+                fmpy = per_run_cpu(coupled.run, [(row, k) for k, row in enumerate(sample)])
+            one, two, alone = one / args.runs, two / args.runs, alone / args.runs
+            print(f"{scenario}: per run, CPU ms: campaign --jobs 1 {one * 1e3:.3f}, --jobs 2 {two * 1e3:.3f}, "
+                  f"its {steps} steps alone {alone * 1e3:.3f}, fmpy {fmpy * 1e3:.2f}; "
+                  f"campaign/steps {one / alone:.2f} (--jobs 1), {two / alone:.2f} (--jobs 2); "
+                  f"fmpy/campaign {fmpy / one:.1f}x (--jobs 1)", flush=True)
+        print(f"load average after the runs: {os.getloadavg()}")
+        if args.million:
+            text = (spec_text("A", 10 ** 6).replace("stop_time = 10.0", "stop_time = 0.1")
+                    .replace("transient = 5.0", "transient = 0.0"))
+            start = time.perf_counter()
+            cpu, peak, table = campaign(text, f"{tmp}/million", "--jobs", "2", timed=True)
+            print(f"10^6 runs of 0.1 s (A, 10 steps), --jobs 2: {time.perf_counter() - start:.1f} s wall, "
+                  f"{cpu:.1f} CPU s of runs, peak RSS {peak:.0f} MiB, table {table.stat().st_size / 2 ** 20:.0f} MiB")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The campaign throughput figures of BENCHMARKS.md (issue 18), in one run. Not a test.
-#   scripts/bench_campaign.sh [--max-exp 5] [--fmpy-runs 40] [--runs 2000]
-# Needs the test venv (.venv with fmpy, dask, distributed) and GNU time.
+# The campaign cost figures of BENCHMARKS.md (issues 18, 25), in one run. Not a test.
+#   scripts/bench_campaign.sh [--runs 2000] [--fmpy-runs 20] [--million]
+# Needs the test venv (.venv with fmpy, dask, distributed) and GNU time (--million).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --quiet --bins

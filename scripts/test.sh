@@ -23,8 +23,9 @@
 #
 # Before step 1 the script checks the system packages it needs beyond cargo and
 # python3 (>= 3.11): libclang with clang's headers (bindgen of the `fmi`
-# dev-dependency; package libclang-dev), valgrind, nm (binutils), git, and a
-# python3 that can create a venv with pip (python3-venv). Run as root, it installs
+# dev-dependency; package libclang-dev), valgrind, nm (binutils), git, useradd
+# (passwd) and runuser (util-linux) for the campaign's workers run as another
+# user, and a python3 that can create a venv with pip (python3-venv). Run as root, it installs
 # the missing ones with apt-get (Debian/Ubuntu); otherwise it prints one line
 # naming them and the command to install them, and exits 1. pip needs network on
 # the first run.
@@ -74,6 +75,8 @@ missing_packages() {
     command -v valgrind >/dev/null 2>&1 || missing+=(valgrind)   # scripts/leak_check.sh
     command -v nm >/dev/null 2>&1 || missing+=(binutils)         # exported symbols (tests/python)
     command -v git >/dev/null 2>&1 || missing+=(git)             # scripts/fresh_clone_check.sh
+    command -v useradd >/dev/null 2>&1 || missing+=(passwd)      # the campaign's isolated dask workers
+    command -v runuser >/dev/null 2>&1 || missing+=(util-linux)  # (tests/python/test_campaign_cluster.py)
     "$PYTHON" -c 'import ensurepip, venv' >/dev/null 2>&1 || missing+=(python3-venv)
     echo "${missing[*]}"
 }
@@ -104,7 +107,7 @@ trap 'rc=$?; if [ $rc -ne 0 ]; then [ "$SECTION_OPEN" = 1 ] && section_done FAIL
 
 section "system packages"
 if [ "${#MISSING[@]}" -eq 0 ]; then
-    echo "present: libclang (with headers), valgrind, nm, git, $PYTHON venv"
+    echo "present: libclang (with headers), valgrind, nm, git, useradd, runuser, $PYTHON venv"
 else
     echo "installing as root: ${MISSING[*]}"
     export DEBIAN_FRONTEND=noninteractive

@@ -314,7 +314,7 @@ pub fn influence(table: &Table) -> Result<Vec<(String, Vec<f64>, f64)>, String> 
     let scales = table.scale_names();
     let scales: Vec<&str> = scales.iter().map(String::as_str).collect();
     // The outcome columns stay; the scales come in as many passes as the budget needs.
-    let per_pass = table.columns_per_pass().saturating_sub(outcomes.len()).max(1);
+    let per_pass = table.columns_per_pass();
     let mut out: Vec<(String, Vec<f64>, f64)> = Vec::new();
     for batch in scales.chunks(per_pass) {
         for (name, x) in batch.iter().zip(table.columns(batch)?) {

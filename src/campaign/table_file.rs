@@ -116,8 +116,9 @@ pub struct TableWriter {
     flushed: Instant,
 }
 
-/// How often the written rows are handed to the operating system at least.
-const FLUSH_EVERY: Duration = Duration::from_secs(1);
+/// How often the written rows are handed to the operating system at least
+/// (what survives a killed client).
+const FLUSH_EVERY: Duration = Duration::from_millis(200);
 
 impl TableWriter {
     /// Opens the table of a campaign of `runs` runs in `dir`: a new one (its

@@ -1,9 +1,12 @@
-"""`heli-fmu campaign` (issue 18): the table is the same bytes with 1 or 4
-threads and on a dask LocalCluster with one worker killed mid-chunk; bad
-specs fail before any run; one run's metrics recomputed through fmpy."""
+"""`heli-fmu campaign` (issues 18, 25): the table is the same bytes with 1 or 4
+threads; bad specs fail before any run; one run's metrics recomputed through
+fmpy; a campaign whose client was killed continues into the same table and
+gives the same bytes, and a table of another spec or FMU is refused. The dask
+cluster tests are in test_campaign_cluster.py."""
 
 import os
 import pathlib
+import shutil
 import signal
 import subprocess
 import sys
@@ -85,37 +88,6 @@ def test_an_unreachable_scheduler_fails_before_any_run(fmu_dir, tmp_path):
     assert not (tmp_path / "nowhere" / "runs.csv").exists()
 
 
-def test_dask_with_a_worker_killed_mid_chunk_gives_the_same_table(fmu_dir, tmp_path):
-    distributed = pytest.importorskip("distributed")
-    # Long runs (60 s at 0.01 s) in chunks of 3, so that a chunk is in flight when the worker dies.
-    spec = SMALL.replace("stop_time = 4.0", "stop_time = 60.0")
-    campaign(fmu_dir, spec, tmp_path / "local", "--jobs", "2")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=":0") as cluster, distributed.Client(cluster) as client:
-        env = dict(os.environ, HELI_PYTHON=sys.executable)
-        out = tmp_path / "dask"
-        (tmp_path / "dask.toml").write_text(spec)
-        proc = subprocess.Popen([str(EXE), "campaign", str(tmp_path / "dask.toml"), "--fmu-dir", str(fmu_dir),
-                                 "--out", str(out), "--scheduler", cluster.scheduler_address, "--chunk", "3"],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-        pids = client.run(os.getpid)
-        killed = None
-        deadline = time.monotonic() + 60
-        while killed is None and time.monotonic() < deadline:
-            busy = {w: keys for w, keys in client.processing().items()
-                    if any("heli-chunk" in str(k) for k in keys)}
-            if busy:
-                worker = sorted(busy)[0]
-                time.sleep(0.2)  # into the chunk
-                os.kill(pids[worker], signal.SIGKILL)
-                killed = worker
-            time.sleep(0.05)
-        assert killed is not None, "no chunk was ever in flight"
-        stdout, stderr = proc.communicate(timeout=300)
-        assert proc.returncode == 0, stderr
-    assert (out / "runs.csv").read_bytes() == (tmp_path / "local" / "runs.csv").read_bytes()
-
-
 def test_one_run_recomputed_through_fmpy(fmu_dir, tmp_path):
     """Run 0 of a campaign without noise and turbulence, replayed by fmpy with the
     row's scales; max |delta| and the RMS error of u computed here from fmpy's trace."""
@@ -181,3 +153,106 @@ def test_a_failing_run_is_a_row_with_its_error(fmu_dir, tmp_path):
     assert [l.split(",")[:2] for l in lines[1:]] == [[str(k), "error"] for k in range(3)]
     assert all("scale_tauf = 0" in l for l in lines[1:]), lines[1]
     assert "3 failed" in (tmp_path / "failing" / "summary.md").read_text()
+
+
+# ------------------------------------------------------------- issue 25: resume
+#: 400 runs of 60 s with turbulence: long enough (a few seconds on one thread)
+#: to kill the client in the middle.
+LONG = SMALL.replace("runs = 24", "runs = 400").replace("stop_time = 4.0", "stop_time = 60.0")
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(fmu_dir, tmp_path_factory):
+    """The table of LONG run in one go (two threads)."""
+    out = tmp_path_factory.mktemp("uninterrupted") / "out"
+    campaign(fmu_dir, LONG, out, "--jobs", "2")
+    return out
+
+
+def rows_in(path):
+    try:
+        return path.read_bytes().count(b"\n") - 1
+    except FileNotFoundError:
+        return -1
+
+
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT])
+def test_a_killed_campaign_continues_into_the_same_table(fmu_dir, tmp_path, uninterrupted, sig):
+    """The client killed mid-run (SIGKILL, or Ctrl-C's SIGINT) leaves a partial
+    table; the same command continues it without running its rows again, and
+    the finished table is the bytes of the uninterrupted run."""
+    out = tmp_path / "out"
+    spec = out.with_suffix(".toml")
+    spec.write_text(LONG)
+    command = [str(EXE), "campaign", str(spec), "--fmu-dir", str(fmu_dir), "--out", str(out), "--jobs", "1"]
+    proc = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 120
+    while rows_in(out / "runs.csv") < 20 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    proc.send_signal(sig)
+    proc.communicate(timeout=60)
+    assert proc.returncode != 0, "the campaign finished before it could be killed: make LONG longer"
+    partial = (out / "runs.csv").read_bytes()
+    whole = partial[:partial.rfind(b"\n") + 1]  # a torn last line is dropped
+    done = whole.count(b"\n") - 1
+    assert 20 <= done < 400, done
+    finished = campaign(fmu_dir, LONG, out, "--jobs", "1")
+    assert f"{done} of 400 runs were done" in finished.stdout, finished.stdout
+    assert f"{400 - done} runs in" in finished.stdout, finished.stdout
+    table = (out / "runs.csv").read_bytes()
+    assert table.startswith(whole), "the rows already there are kept as they were"
+    assert table == (uninterrupted / "runs.csv").read_bytes()
+    assert (out / "summary.md").read_bytes() == (uninterrupted / "summary.md").read_bytes()
+
+
+def partial_copy(uninterrupted, destination, rows, torn):
+    """The uninterrupted folder with a table cut after `rows` rows and `torn`
+    bytes of the next one (a client killed while writing it)."""
+    shutil.copytree(uninterrupted, destination)
+    lines = (uninterrupted / "runs.csv").read_bytes().splitlines(keepends=True)
+    cut = b"".join(lines[:rows + 1]) + lines[rows + 1][:torn]
+    (destination / "runs.csv").write_bytes(cut)
+    return cut
+
+
+@pytest.mark.parametrize("torn", [0, 1, 37])
+def test_a_torn_last_line_is_run_again(fmu_dir, tmp_path, uninterrupted, torn):
+    out = tmp_path / "out"
+    partial_copy(uninterrupted, out, 370, torn)
+    done = campaign(fmu_dir, LONG, out, "--jobs", "2")
+    assert "370 of 400 runs were done" in done.stdout, done.stdout
+    assert (out / "runs.csv").read_bytes() == (uninterrupted / "runs.csv").read_bytes()
+
+
+def test_a_finished_table_is_not_run_again(fmu_dir, tmp_path, uninterrupted):
+    out = tmp_path / "out"
+    shutil.copytree(uninterrupted, out)
+    (out / "summary.md").unlink()
+    done = campaign(fmu_dir, LONG, out, "--jobs", "2")
+    assert "400 of 400 runs were done" in done.stdout and "\n0 runs in" in done.stdout, done.stdout
+    assert (out / "summary.md").read_bytes() == (uninterrupted / "summary.md").read_bytes()
+
+
+def test_a_table_of_another_spec_or_fmu_is_refused(fmu_dir, tmp_path, uninterrupted):
+    """Never mixed in: the message names what differs, the table is left as it
+    was, and --fresh starts again."""
+    out = tmp_path / "out"
+    cut = partial_copy(uninterrupted, out, 100, 5)
+    other_seed = LONG.replace("master_seed = 11", "master_seed = 12")
+    refused = campaign(fmu_dir, other_seed, out, "--jobs", "2", check=False)
+    assert refused.returncode != 0
+    assert "the spec differs" in refused.stderr and "--fresh" in refused.stderr, refused.stderr
+    assert (out / "runs.csv").read_bytes() == cut
+    # Another Turbulence.fmu: the same archive with one more entry.
+    other_fmus = tmp_path / "fmus"
+    shutil.copytree(fmu_dir, other_fmus)
+    import zipfile
+    with zipfile.ZipFile(other_fmus / "Turbulence.fmu", "a") as archive:
+        archive.writestr("documentation/note.txt", "changed")
+    refused = campaign(other_fmus, LONG, out, "--jobs", "2", check=False)
+    assert refused.returncode != 0
+    assert "the Turbulence.fmu differs" in refused.stderr, refused.stderr
+    assert (out / "runs.csv").read_bytes() == cut
+    fresh = campaign(fmu_dir, other_seed.replace("runs = 400", "runs = 5"), out, "--jobs", "2", "--fresh")
+    assert "continued" not in fresh.stdout
+    assert rows_in(out / "runs.csv") == 5
