@@ -140,3 +140,12 @@ fn draw_influence(table: &Table, summary: &Summary, path: &Path) -> Result<(), S
     }
     root.present().map_err(&e)
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_settling_time_histogram_counts_the_runs_that_settled() {
+        assert_eq!(super::counted("settling_time", 297, 1000), "297 of 1000 stable runs settled");
+        assert_eq!(super::counted("rms_error_u", 1000, 1000), "1000 stable runs");
+    }
+}

@@ -347,8 +347,8 @@ impl<'f> Monolith<'f> {
 
 /// The system a thread runs.
 enum System<'f> {
-    Monolith(Monolith<'f>),
-    Split(super::split::Split<'f>),
+    Monolith(Box<Monolith<'f>>),
+    Split(Box<super::split::Split<'f>>),
 }
 
 /// The instances and buffers one thread runs its runs with.
@@ -367,10 +367,10 @@ impl<'f> Worker<'f> {
     fn prepare(&mut self) -> Result<&mut (System<'f>, Option<TurbulenceRunner<'f>>), String> {
         if self.prepared.is_none() {
             let system = if self.spec.system == "split" {
-                System::Split(super::split::Split::new(self.fmus, self.spec)?)
+                System::Split(Box::new(super::split::Split::new(self.fmus, self.spec)?))
             } else {
                 let fmu = self.fmus.helicopter.as_ref().ok_or("the monolith needs Helicopter.fmu")?;
-                System::Monolith(Monolith::new(fmu, self.spec)?)
+                System::Monolith(Box::new(Monolith::new(fmu, self.spec)?))
             };
             self.prepared = Some((system, TurbulenceRunner::new(self.fmus, self.spec)?));
         }

@@ -459,6 +459,27 @@ mod tests {
     }
 
     #[test]
+    fn a_table_is_read_back_column_by_column_from_text_and_file() {
+        let csv = "run,status,error,scale_Xu,stable,saturated_percent\n0,ok,,1.5,1,0\n\
+                   1,error,\"bad, \"\"quoted\"\"\",0.5,,\n2,ok,,2.5,0,\n";
+        let path = std::env::temp_dir().join(format!("heli-summary-{}.csv", std::process::id()));
+        std::fs::write(&path, csv).unwrap();
+        for table in [Table::parse(csv), Table::open(&path).unwrap()] {
+            assert_eq!((table.rows(), table.failed), (3, 1));
+            assert_eq!(table.errors, vec![(1, "bad, \"quoted\"".to_string())]);
+            assert_eq!(table.scale_names(), ["scale_Xu"]);
+            let columns = table.columns(&["scale_Xu", "stable", "nothing"]).unwrap();
+            assert_eq!(columns[0], Some(vec![1.5, 0.5, 2.5]));
+            let stable = columns[1].as_ref().unwrap();
+            assert!(stable[0] == 1.0 && stable[1].is_nan() && stable[2] == 0.0, "{stable:?}");
+            assert!(columns[2].is_none());
+            let summary = Summary::of(&table).unwrap();
+            assert_eq!((summary.completed, summary.unstable, summary.saturated, summary.failed), (2, 1, 0, 1));
+        }
+        std::fs::remove_file(&path).unwrap();
+    }
+
+    #[test]
     fn quantiles_and_rank_correlation_of_small_samples() {
         assert_eq!(quantile(&[3.0, 1.0, 2.0, f64::NAN, 4.0], 0.5), 2.5);
         assert_eq!(quantile(&[1.0, 2.0, 3.0, 4.0, 5.0], 0.25), 2.0);

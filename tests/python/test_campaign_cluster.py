@@ -41,14 +41,15 @@ def as_worker(*command, **kwargs):
 
 
 def worker_user():
+    """The worker user, and whether it was created here (then it is removed at the end)."""
     if shutil.which("useradd") is None or not os.path.exists(RUNUSER):
         pytest.fail("useradd and runuser are missing (Debian packages passwd, util-linux; scripts/test.sh installs them)")
     try:
-        pwd.getpwnam(WORKER_USER)
+        return pwd.getpwnam(WORKER_USER), False
     except KeyError:
         subprocess.run(["useradd", "--system", "--no-create-home", "--shell", "/usr/sbin/nologin", WORKER_USER],
                        check=True)
-    return pwd.getpwnam(WORKER_USER)
+        return pwd.getpwnam(WORKER_USER), True
 
 
 def copy_distributed(destination):
@@ -113,7 +114,7 @@ def cluster(fmu_dir):
     who cannot read the checkout or target/; yields (address, client)."""
     if os.geteuid() != 0:
         pytest.skip("the isolated workers need root (to create their user and run as it)")
-    user = worker_user()
+    user, created = worker_user()
     home = pathlib.Path(tempfile.mkdtemp(prefix="heli-worker-home-"))
     site = home / "site-packages"
     copy_distributed(site)
@@ -152,6 +153,8 @@ def cluster(fmu_dir):
         for path, mode in locked.items():
             path.chmod(mode)
         shutil.rmtree(home, ignore_errors=True)
+        if created:
+            subprocess.run(["userdel", WORKER_USER], check=False)
 
 
 @pytest.fixture(scope="module")
