@@ -16,10 +16,12 @@ clock far more than the CPU time) of
       simulate_fmu of Helicopter.fmu; B with fmpy's FMU2Slave coupling
       Helicopter.fmu and Turbulence.fmu in a Python loop (gusts read, set,
       both stepped, the outputs read, every step), time.process_time per run.
+With --base DIR, also the CPU time per run of the heli-fmu in DIR (a build of an
+earlier commit, its FMUs in DIR/fmu; the whole command, as it reports none).
 Then (--million) the peak memory of a 10^6-run campaign of short runs (A with
 0.1 s runs, 10 steps), by GNU time.
 
-  .venv/bin/python benches/campaign_throughput.py [--runs 2000] [--fmpy-runs 20] [--million]
+  .venv/bin/python benches/campaign_throughput.py [--runs 2000] [--fmpy-runs 20] [--million] [--base DIR]
 """
 
 import argparse
@@ -44,17 +46,33 @@ def spec_text(scenario, runs):
 
 
 def campaign(text, out, *extra, timed=False):
-    """(CPU seconds of the runs as heli-fmu reports them, peak RSS in MiB or None, the table's path)."""
+    """(CPU seconds of the runs as heli-fmu reports them, peak RSS in MiB or None, the table's path,
+    wall seconds of the runs, wall seconds of the whole command)."""
     spec = pathlib.Path(out).with_suffix(".toml")
     spec.write_text(text)
     prefix = ["/usr/bin/time", "-f", "PEAK_KB %M"] if timed else []
+    start = time.perf_counter()
     done = subprocess.run(prefix + [str(EXE), "campaign", str(spec), "--fmu-dir", str(FMU_DIR), "--out", str(out),
                                     "--fresh", *extra], capture_output=True, text=True)
+    whole = time.perf_counter() - start
     if done.returncode != 0:
         raise RuntimeError(done.stderr)
     cpu = float(re.search(r"([0-9.]+) CPU s for the runs", done.stdout).group(1))
+    runs = float(re.search(r"runs in ([0-9.]+) s", done.stdout).group(1))
     peak = re.search(r"PEAK_KB (\d+)", done.stderr)
-    return cpu, (int(peak.group(1)) / 1024 if peak else None), pathlib.Path(out) / "runs.csv"
+    return cpu, (int(peak.group(1)) / 1024 if peak else None), pathlib.Path(out) / "runs.csv", runs, whole
+
+
+def base_campaign(base, text, out):
+    """CPU seconds (user + system) of a whole `campaign --jobs 1` of the heli-fmu in `base`
+    (a build of an earlier commit, with its FMUs in base/fmu), which reports no CPU time itself."""
+    spec = pathlib.Path(out).with_suffix(".toml")
+    spec.write_text(text)
+    done = subprocess.run(["/usr/bin/time", "-f", "CPU %U %S", str(base / "heli-fmu"), "campaign", str(spec),
+                           "--fmu-dir", str(base / "fmu"), "--out", str(out), "--jobs", "1"],
+                          capture_output=True, text=True, check=True)
+    user, system = re.search(r"CPU ([0-9.]+) ([0-9.]+)", done.stderr).groups()
+    return float(user) + float(system)
 
 
 def steps_alone(text, tmp, steps):
@@ -158,14 +176,15 @@ def main():
     parser.add_argument("--runs", type=int, default=2000)
     parser.add_argument("--fmpy-runs", type=int, default=20)
     parser.add_argument("--million", action="store_true")
+    parser.add_argument("--base", help="a folder with the heli-fmu and fmu/ of an earlier build, to compare")
     args = parser.parse_args()
     print(f"## campaign cost per run, {os.cpu_count()} cores, load average {os.getloadavg()}, "
           f"{args.runs} campaign runs, {args.fmpy_runs} fmpy runs")
     with tempfile.TemporaryDirectory() as tmp:
         for scenario, steps in (("A", 1000), ("B", 2000)):
             text = spec_text(scenario, args.runs)
-            one, _, table = campaign(text, f"{tmp}/{scenario}1", "--jobs", "1")
-            two, _, _ = campaign(text, f"{tmp}/{scenario}2", "--jobs", "2")
+            one, _, table, _, _ = campaign(text, f"{tmp}/{scenario}1", "--jobs", "1")
+            two, _, _, _, _ = campaign(text, f"{tmp}/{scenario}2", "--jobs", "2")
             alone = steps_alone(text, tmp, steps * args.runs)
             sample = rows(table, args.fmpy_runs + 1)
             if scenario == "A":
@@ -178,14 +197,18 @@ def main():
                   f"its {steps} steps alone {alone * 1e3:.3f}, fmpy {fmpy * 1e3:.2f}; "
                   f"campaign/steps {one / alone:.2f} (--jobs 1), {two / alone:.2f} (--jobs 2); "
                   f"fmpy/campaign {fmpy / one:.1f}x (--jobs 1)", flush=True)
+            if args.base:
+                before = base_campaign(pathlib.Path(args.base), text, f"{tmp}/{scenario}base") / args.runs
+                print(f"{scenario}: the base build, whole command --jobs 1: {before * 1e3:.3f} CPU ms per run "
+                      f"({before / one:.1f}x this build's runs)", flush=True)
         print(f"load average after the runs: {os.getloadavg()}")
         if args.million:
             text = (spec_text("A", 10 ** 6).replace("stop_time = 10.0", "stop_time = 0.1")
                     .replace("transient = 5.0", "transient = 0.0"))
-            start = time.perf_counter()
-            cpu, peak, table = campaign(text, f"{tmp}/million", "--jobs", "2", timed=True)
-            print(f"10^6 runs of 0.1 s (A, 10 steps), --jobs 2: {time.perf_counter() - start:.1f} s wall, "
-                  f"{cpu:.1f} CPU s of runs, peak RSS {peak:.0f} MiB, table {table.stat().st_size / 2 ** 20:.0f} MiB")
+            cpu, peak, table, runs, whole = campaign(text, f"{tmp}/million", "--jobs", "2", timed=True)
+            print(f"10^6 runs of 0.1 s (A, 10 steps), --jobs 2: {whole:.1f} s wall in all, of which the runs "
+                  f"{runs:.1f} s ({cpu:.1f} CPU s) and the summary and figures {whole - runs:.1f} s; "
+                  f"peak RSS {peak:.0f} MiB; table {table.stat().st_size / 2 ** 20:.0f} MiB", flush=True)
 
 
 if __name__ == "__main__":

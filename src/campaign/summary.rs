@@ -275,10 +275,11 @@ fn is_metric(name: &str) -> bool {
 
 impl Summary {
     pub fn of(table: &Table) -> Result<Summary, String> {
-        let stable = table.column("stable")?.unwrap_or_default();
+        let mut columns = table.columns(&["stable", "saturated_percent"])?.into_iter();
+        let stable = columns.next().flatten().unwrap_or_default();
+        let saturated = columns.next().flatten().map_or(0, |c| c.iter().filter(|&&s| s > 0.0).count());
         let completed = stable.iter().filter(|s| s.is_finite()).count();
         let unstable = stable.iter().filter(|&&s| s == 0.0).count();
-        let saturated = table.column("saturated_percent")?.map_or(0, |c| c.iter().filter(|&&s| s > 0.0).count());
         let metrics: Vec<&str> = table.names.iter().map(String::as_str).filter(|n| is_metric(n)).collect();
         let mut percentiles = Vec::new();
         for batch in metrics.chunks(table.columns_per_pass()) {
