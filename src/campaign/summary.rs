@@ -140,11 +140,6 @@ impl Table {
         Ok(columns)
     }
 
-    /// One column, or None if the table has none of that name.
-    pub fn column(&self, name: &str) -> Result<Option<Vec<f64>>, String> {
-        Ok(self.columns(&[name])?.pop().flatten())
-    }
-
     /// How many columns fit in [`COLUMN_BUDGET_BYTES`] at once.
     fn columns_per_pass(&self) -> usize {
         (COLUMN_BUDGET_BYTES / (8 * self.rows.max(1))).max(1)
