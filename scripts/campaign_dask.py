@@ -220,7 +220,11 @@ def main():
         print(f"cannot reach the dask scheduler at {args.scheduler}: {e}", file=sys.stderr)
         sys.exit(3)
     plugin = payload_plugin(WorkerPlugin, manifest, blobs)
-    client.register_plugin(plugin)
+    try:
+        client.register_plugin(plugin)
+    except Exception as e:  # a worker could not write the payload (its disk, its permissions)
+        print("sending the runner and the FMUs to the workers failed: " + " ".join(str(e).split()), file=sys.stderr)
+        sys.exit(5)
     campaign = uuid.uuid4().hex
     chunks = [(first, min(args.chunk, args.runs - first)) for first in range(args.first, args.runs, args.chunk)]
     window = max(8, 4 * sum(client.nthreads().values()))
