@@ -275,7 +275,12 @@ fn refusals_change_nothing() {
     refused(&fmu, "fmi3SetClock", &|f| unsafe { fmi3SetClock(f.instance, &clock, 1, &1) }, "Event Mode");
     let interval = |f: &Fmi3| unsafe { fmi3GetIntervalDecimal(f.instance, &clock, 1, &mut 0.0, &mut 0) };
     refused(&fmu, "fmi3GetIntervalDecimal in Clock Activation Mode", &interval, "Initialization Mode only");
-    refused(&fmu, "fmi3EvaluateDiscreteStates", &|f| unsafe { fmi3EvaluateDiscreteStates(f.instance) }, "§5.2.1");
+    refused(
+        &fmu,
+        "fmi3EvaluateDiscreteStates",
+        &|f| unsafe { fmi3EvaluateDiscreteStates(f.instance) },
+        "Scheduled Execution",
+    );
     // The refusals left the next tick as it was.
     assert_eq!(fmu.activate(T), Status::Ok, "{}", fmu.last_message());
 }

@@ -174,20 +174,27 @@ pub mod allowed {
     // and in continuous-time mode Real ones only (SET_DISCRETE has no
     // ContinuousTimeMode; every input of these FMUs is a continuous Real).
     pub const ENTER_EVENT_MODE: &[Phase] = &[EventMode, ContinuousTimeMode];
+    /// FMI 3.0 Model Exchange: only Continuous-Time Mode lists fmi3EnterEventMode
+    /// (§3.2.1); Event Mode does not (§2.3.5), unlike FMI 2.0's table.
+    pub const ENTER_EVENT_MODE_FMI3: &[Phase] = &[ContinuousTimeMode];
     // FMI 3.0 Co-Simulation with event mode (section 4.2): from Step Mode into
     // Event Mode and back.
     pub const ENTER_EVENT_MODE_CS: &[Phase] = &[StepComplete];
     pub const ENTER_STEP_MODE: &[Phase] = &[EventMode];
     pub const UPDATE_DISCRETE_STATES: &[Phase] = &[EventMode];
-    /// `fmi3EvaluateDiscreteStates`: the discrete states change only at time
-    /// events here, so there is nothing to evaluate, but the call is legal.
     /// Scheduled Execution (FMI 3.0, section 5.2): in Clock Activation Mode.
     pub const ACTIVATE_MODEL_PARTITION: &[Phase] = &[StepComplete];
-    pub const EVALUATE_DISCRETE_STATES: &[Phase] = &[InitializationMode, EventMode, ContinuousTimeMode, StepComplete];
+    /// `fmi3EvaluateDiscreteStates`: only Event Mode lists it (FMI 3.0 §2.3.5),
+    /// where, without `providesEvaluateDiscreteStates`, the "function is ignored".
+    pub const EVALUATE_DISCRETE_STATES: &[Phase] = &[EventMode];
     pub const NEW_DISCRETE_STATES: &[Phase] = &[EventMode];
     pub const ENTER_CONTINUOUS_TIME_MODE: &[Phase] = &[EventMode];
     pub const COMPLETED_INTEGRATOR_STEP: &[Phase] = &[ContinuousTimeMode];
+    /// FMI 2.0 (section 3.2.3) lists fmi2SetTime in Event Mode too (condition
+    /// 8), as the Reference FMUs' fmi2Functions.c accepts it.
     pub const SET_TIME: &[Phase] = &[EventMode, ContinuousTimeMode];
+    /// FMI 3.0 (§3.2.1): Continuous-Time Mode only.
+    pub const SET_TIME_FMI3: &[Phase] = &[ContinuousTimeMode];
     pub const SET_CONTINUOUS_STATES: &[Phase] = &[ContinuousTimeMode];
     pub const GET_CONTINUOUS_STATES: &[Phase] = &[InitializationMode, EventMode, ContinuousTimeMode, Terminated];
     pub const GET_EVENT_INDICATORS: &[Phase] = GET_CONTINUOUS_STATES;
@@ -277,6 +284,10 @@ pub struct Instance<M: Model> {
     pub(super) inputs: M::Inputs,
     /// Built at the first need in initialization mode; dropped when a parameter changes.
     pub(super) model: Option<M>,
+    /// The model dropped last (by `fmi2Reset`, a new start time or a changed
+    /// parameter), kept only for [`Model::start_after`] to reuse its designs:
+    /// nothing of it is visible through the API.
+    pub(super) retired: Option<M>,
     /// The FMU states handed out by `fmi2GetFMUstate` / `fmi2DeSerializeFMUstate`
     /// (FMI 3.0: `fmi3GetFMUState` / `fmi3DeserializeFMUState`).
     pub(super) states: StateStore<SavedState<M>>,
@@ -323,6 +334,7 @@ impl<M: Model> Instance<M> {
             parameters,
             inputs,
             model: None,
+            retired: None,
             states: StateStore::default(),
             interval_reported: false,
         }
@@ -401,7 +413,7 @@ impl<M: Model> Instance<M> {
         }
         self.start_time = start_time;
         self.stop_time = stop_time;
-        self.model = None;
+        self.retire_model();
         self.logger.log(Status::Ok, || format!("startTime = {start_time}, stopTime = {stop_time:?}"));
         Ok(())
     }
@@ -435,7 +447,7 @@ impl<M: Model> Instance<M> {
     /// The running model, built from the current parameters if needed.
     pub fn model(&mut self) -> CallResult<&mut M> {
         if self.model.is_none() {
-            self.model = Some(M::start(&self.parameters, &self.inputs, self.start_time)?);
+            self.model = Some(M::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
         }
         // The branch above filled it.
         self.model.as_mut().ok_or_else(|| CallError::error("internal error: no model"))
@@ -516,6 +528,14 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Drops the running model (the next need builds it anew), keeping it
+    /// for [`Model::start_after`].
+    pub(super) fn retire_model(&mut self) {
+        if let Some(model) = self.model.take() {
+            self.retired = Some(model);
+        }
+    }
+
     pub fn terminate(&mut self) -> CallResult {
         self.require("Terminate", allowed::TERMINATE)?;
         self.phase = Phase::Terminated;
@@ -530,7 +550,7 @@ impl<M: Model> Instance<M> {
         self.start_time = 0.0;
         self.stop_time = None;
         (self.parameters, self.inputs) = start_values::<M>();
-        self.model = None;
+        self.retire_model();
         self.interval_reported = false;
         self.logger.log(Status::Ok, || "reset to the start values".into());
         Ok(())

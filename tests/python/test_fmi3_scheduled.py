@@ -73,11 +73,12 @@ def _make(kind: str, md, unzipdir, messages: Messages):
     if kind == "se":
         fmu = FMU3ScheduledExecution(guid=md.guid, unzipDirectory=unzipdir,
                                      modelIdentifier=md.scheduledExecution.modelIdentifier, instanceName="se")
-        fmu.instantiate(logMessage=messages)
+        # loggingOn: with fmi3False an FMI 3.0 instance logs nothing, errors included (§2.3.1).
+        fmu.instantiate(loggingOn=True, logMessage=messages)
     elif kind == "cs3":
         fmu = FMU3Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
                         instanceName="cs3")
-        fmu.instantiate(logMessage=messages)
+        fmu.instantiate(loggingOn=True, logMessage=messages)
     else:
         fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier,
                         instanceName="cs2")
