@@ -33,6 +33,7 @@ mod exported {
         crate::models::PLANT,
         crate::models::CONTROLLER,
         crate::models::TURBULENCE,
+        crate::models::CONTROLLER_SE,
     );
 }
 

@@ -127,15 +127,17 @@ fn package_host() -> Result<Vec<PathBuf>, String> {
 }
 
 /// Writes `target/fmu/<modelIdentifier>.fmu` (FMI 2.0) and
-/// `target/fmu/fmi3/<modelIdentifier>.fmu` (FMI 3.0) for every FMU, with
-/// `libraries` (the same library serves both editions), and the system
+/// `target/fmu/fmi3/<modelIdentifier>.fmu` (FMI 3.0) for every FMU (the FMI
+/// 3.0 edition only for `HelicopterControllerSE`), with `libraries` (the same library serves both editions), and the system
 /// `target/fmu/HelicopterSystem.ssp`, and returns their paths, the FMI 2.0
 /// `Helicopter.fmu` first.
 fn package(libraries: &Libraries) -> Result<Vec<PathBuf>, String> {
     let folder = target_dir()?.join("fmu");
     let mut written = Edition::ALL
         .iter()
-        .flat_map(|&edition| heli_fmu::models::ALL.iter().map(move |model| (edition, model.description())))
+        .flat_map(|&edition| heli_fmu::models::EVERY.iter().map(move |model| (edition, model.description())))
+        // HelicopterControllerSE exists in FMI 3.0 only.
+        .filter(|(edition, description)| *edition == Edition::Fmi3 || description.has_fmi2())
         .map(|(edition, description)| {
             let fmu = edition.fmu_path(&folder, description.model_identifier());
             heli_fmu::package::write_edition_fmu_with(description, edition, libraries, &fmu)
@@ -171,10 +173,10 @@ fn campaign_report(fmu_dir: &Path, out_dir: &Path) -> Result<(), String> {
     let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
     println!("[3/3] the uncertainty campaign: campaigns/bryson_20pct.toml, {} runs on {jobs} threads", spec.runs);
     let dir = out_dir.join("campaign");
-    let outputs = campaign::run(&spec, SPEC, fmu_dir, &dir, &campaign::Executor::Local { jobs })?;
+    // Always run anew: the report's time is the campaign's.
+    let outputs = campaign::run(&spec, SPEC, fmu_dir, &dir, &campaign::Executor::Local { jobs }, true)?;
     println!("      {} runs in {:.2} s -> {}", outputs.runs, outputs.seconds, dir.display());
-    let csv = std::fs::read_to_string(&outputs.csv).map_err(|e| format!("{}: {e}", outputs.csv.display()))?;
-    let section = campaign::summary::report_section(&campaign::summary::Table::parse(&csv), outputs.seconds, jobs);
+    let section = campaign::summary::report_section(&outputs.summary, outputs.seconds, jobs);
     let report = out_dir.join("REPORT.md");
     let mut text = std::fs::read_to_string(&report).map_err(|e| format!("{}: {e}", report.display()))?;
     text.push_str(&section);

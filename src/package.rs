@@ -4,7 +4,9 @@
 //! ([`Edition`]): FMI 2.0 (`target/fmu/<id>.fmu`, folders linux64, win64,
 //! darwin64) or FMI 3.0 (`target/fmu/fmi3/<id>.fmu`, folders x86_64-linux,
 //! x86_64-windows, x86_64-darwin, aarch64-darwin). Both editions pack the
-//! same shared library: it exports the fmi2* and the fmi3* functions.
+//! same shared library: it exports the fmi2* and the fmi3* functions (FMI
+//! 3.0's macOS folders each the thin slice of the universal dylib, cut by
+//! `fmukit_build::macho`).
 
 use std::path::{Path, PathBuf};
 

@@ -144,7 +144,8 @@ fn pinned_names_exist_with_their_kind() {
 fn states_and_signals_come_from_the_layout() {
     for (k, s) in STATES.iter().enumerate() {
         let v = by_name(s.name).expect("state");
-        assert_eq!((v.unit, v.description.as_str()), (Some(s.unit), s.description));
+        assert_eq!(v.unit, Some(s.unit));
+        assert!(v.description.starts_with(s.description), "{}: {}", s.name, v.description);
         assert_eq!(by_name(&format!("noise_std[{}]", k + 1)).expect("noise_std").unit, Some(s.unit));
     }
     for s in REFERENCES {
@@ -180,6 +181,15 @@ fn start_values_and_attribute_combinations() {
             }
             Causality::Input => {
                 assert_eq!((v.variability, initial, v.start), (Variability::Continuous, None, Some(Start::Real(0.0))))
+            }
+            // The state outputs' start values are the initial states (initial = exact, start 0: trim).
+            Causality::Output if matches!(v.binding, Binding::State(_)) => {
+                assert_eq!(
+                    (v.variability, initial, v.start),
+                    (Variability::Continuous, Some(Initial::Exact), Some(Start::Real(0.0))),
+                    "{}",
+                    v.name
+                )
             }
             Causality::Output => assert_eq!((initial, has_start), (Some(Initial::Calculated), false), "{}", v.name),
             Causality::CalculatedParameter => {
@@ -221,7 +231,7 @@ fn model_structure_lists_every_output_and_initial_unknown() {
         .iter()
         .filter(|v| {
             v.causality == Causality::CalculatedParameter
-                || v.causality == Causality::Output
+                || (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
                 || matches!(v.binding, Binding::Derivative(_))
         })
         .map(index)
@@ -235,8 +245,9 @@ fn model_structure_lists_every_output_and_initial_unknown() {
 }
 
 /// Every FMU of the library: ModelStructure lists exactly its outputs, its derivatives,
-/// and as initial unknowns its outputs, calculated parameters and derivatives (FMI 2.0
-/// §2.2.8), read from its generated XML.
+/// and as initial unknowns its outputs (but those with initial = exact, the initial
+/// states, which are knowns), calculated parameters and derivatives (FMI 2.0 §2.2.8),
+/// read from its generated XML.
 #[test]
 fn every_fmu_lists_its_unknowns() {
     for model in heli_fmu::models::ALL {
@@ -258,7 +269,8 @@ fn every_fmu_lists_its_unknowns() {
         let outputs = of(&|v| v.causality == Causality::Output);
         let derivatives = of(&|v| matches!(v.binding, Binding::Derivative(_)));
         let initial = of(&|v| {
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+                || v.causality == Causality::CalculatedParameter
                 || matches!(v.binding, Binding::Derivative(_))
         });
         assert!(!outputs.is_empty(), "{id}");
@@ -452,7 +464,7 @@ fn fmi3_committed_copy(model_identifier: &str) -> PathBuf {
 #[test]
 fn fmi3_committed_copies_are_current() {
     let update = std::env::var_os("UPDATE_MODEL_DESCRIPTION").is_some_and(|v| v == "1");
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let path = fmi3_committed_copy(d.model_identifier());
         if update {
@@ -477,7 +489,7 @@ fn fmi3_committed_copies_are_current() {
 
 #[test]
 fn fmi3_instantiation_token_is_the_hash_of_the_description() {
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let token = d.fmi3.instantiation_token;
         let hex: String = token.chars().filter(|c| c.is_ascii_hexdigit()).collect();
@@ -492,32 +504,51 @@ fn fmi3_instantiation_token_is_the_hash_of_the_description() {
 
 #[test]
 fn fmi3_header_and_interfaces() {
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let xml = d.fmi3.xml;
+        // Scheduled Execution: HelicopterControllerSE alone (FMI 3.0 only, no
+        // Co-Simulation), its sample as the one clock.
+        let scheduled = d.model_identifier() == "HelicopterControllerSE";
+        let co_simulation =
+            ["hasEventMode=\"true\"", "providesIntermediateUpdate=\"false\"", "mightReturnEarlyFromDoStep=\"true\""];
         for attribute in [
             "fmiVersion=\"3.0\"".to_string(),
             format!("modelName=\"{}\"", d.model_identifier()),
             format!("version=\"{}\"", env!("CARGO_PKG_VERSION")),
             "variableNamingConvention=\"structured\"".to_string(),
-            "hasEventMode=\"true\"".to_string(),
-            "providesIntermediateUpdate=\"false\"".to_string(),
-            "mightReturnEarlyFromDoStep=\"true\"".to_string(),
             "providesAdjointDerivatives=\"true\"".to_string(),
-        ] {
+        ]
+        .into_iter()
+        .chain(co_simulation.iter().filter(|_| !scheduled).map(|a| a.to_string()))
+        {
             assert!(xml.contains(&attribute), "{}: {attribute}", d.model_identifier());
         }
         assert_eq!(xml.contains("<ModelExchange"), d.info().model_exchange, "{}", d.model_identifier());
-        assert!(xml.contains("<CoSimulation"));
-        // Scheduled Execution: the controller alone, with its sample as the one clock.
-        let scheduled = d.model_identifier() == "HelicopterController";
+        assert_eq!(xml.contains("<CoSimulation"), !scheduled, "{}", d.model_identifier());
+        assert_eq!(d.has_fmi2(), !scheduled, "{}: the SE controller exists in FMI 3.0 only", d.model_identifier());
         assert_eq!(xml.contains("<ScheduledExecution"), scheduled, "{}", d.model_identifier());
         assert_eq!(xml.matches("<Clock ").count(), scheduled as usize, "{}", d.model_identifier());
         if scheduled {
             assert!(xml.contains(
-                "causality=\"input\" variability=\"discrete\" intervalVariability=\"constant\" intervalDecimal=\"0.01\""
+                "causality=\"input\" variability=\"discrete\" intervalVariability=\"constant\" intervalDecimal=\"0.01\" priority=\"0\""
             ));
-            assert_eq!(d.fmi3.clock.as_ref().map(|c| c.value_reference), Some(d.variables.len() as u32));
+            let clock = d.fmi3.clock.as_ref().map(|c| c.value_reference);
+            // The last variable, after every variable of the FMI 2.0-style table.
+            assert_eq!(clock, Some(d.variables.len() as u32 - 1));
+            // Every input and output is a clocked variable of it, discrete (§2.4.7.4 clocks).
+            let clocked = format!("clocks=\"{}\"", clock.unwrap());
+            for v in d.variables.all() {
+                if matches!(v.causality, Causality::Input | Causality::Output) && v.value_type != ValueType::Clock {
+                    assert!(!v.clocks.is_empty() && v.variability == Variability::Discrete, "{}", v.name);
+                    let open = xml.find(&format!("name=\"{}\"", v.name)).unwrap();
+                    let element = &xml[open..open + xml[open..].find("/>").unwrap()];
+                    assert!(element.contains(&clocked), "{}: {element}", v.name);
+                } else {
+                    assert!(v.clocks.is_empty(), "{}", v.name);
+                }
+            }
+            assert!(d.xml.is_empty() && d.guid.is_empty(), "no FMI 2.0 description");
         }
         assert!(!xml.contains("fmi2") && !xml.contains("logStatusPending"), "no FMI 2.0 names in FMI 3.0");
     }
@@ -555,10 +586,17 @@ fn fmi3_arrays_declare_their_dimensions_and_row_major_starts() {
 /// derivatives, each naming an FMI 3.0 variable; dependencies name FMI 3.0 variables.
 #[test]
 fn fmi3_model_structure_names_fmi3_variables() {
-    for model in heli_fmu::models::ALL {
+    for model in heli_fmu::models::fmi3() {
         let d = model.description();
         let id = d.model_identifier();
-        let fmi3_vrs: BTreeSet<u32> = d.fmi3.variables.iter().map(|v| v.value_reference).collect();
+        // The clock is a known too (a clocked output depends on it).
+        let fmi3_vrs: BTreeSet<u32> = d
+            .fmi3
+            .variables
+            .iter()
+            .map(|v| v.value_reference)
+            .chain(d.fmi3.clock.as_ref().map(|c| c.value_reference))
+            .collect();
         let of = |keep: &dyn Fn(&Variable) -> bool| -> BTreeSet<u32> {
             d.fmi3
                 .variables
@@ -586,26 +624,61 @@ fn fmi3_model_structure_names_fmi3_variables() {
         let derivatives = of(&|v| v.derivative_of.is_some());
         assert_eq!(listed("Output"), of(&|v| v.causality == Causality::Output), "{id}");
         assert_eq!(listed("ContinuousStateDerivative"), derivatives, "{id}");
+        // Clocked outputs are no initial unknowns (FMI 3.0 §2.4.8).
         let initial = of(&|v| {
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter) || v.derivative_of.is_some()
+            (v.causality == Causality::Output && v.initial != Some(Initial::Exact) && v.clocks.is_empty())
+                || v.causality == Causality::CalculatedParameter
+                || v.derivative_of.is_some()
         });
         assert_eq!(listed("InitialUnknown"), initial, "{id}");
     }
 }
 
+/// A thin 64-bit Mach-O header of `cpu` (little-endian) followed by `marker`.
+fn thin_macho(cpu: u32, marker: &str) -> Vec<u8> {
+    let mut bytes = 0xFEED_FACFu32.to_le_bytes().to_vec();
+    bytes.extend(cpu.to_le_bytes());
+    bytes.extend([0u8; 24]);
+    bytes.extend(marker.as_bytes());
+    bytes
+}
+
+/// A universal Mach-O (big-endian fat header, `lipo`'s layout) of `slices`
+/// `(cpu, bytes)`, each at a 4096-byte boundary.
+fn fat_macho(slices: &[(u32, Vec<u8>)]) -> Vec<u8> {
+    let mut bytes = 0xCAFE_BABEu32.to_be_bytes().to_vec();
+    bytes.extend((slices.len() as u32).to_be_bytes());
+    let mut offset = 4096u32;
+    for (cpu, slice) in slices {
+        for field in [*cpu, 0, offset, slice.len() as u32, 12] {
+            bytes.extend(field.to_be_bytes());
+        }
+        offset += 4096;
+    }
+    for (k, (_, slice)) in slices.iter().enumerate() {
+        bytes.resize(4096 * (k + 1), 0);
+        bytes.extend(slice);
+    }
+    bytes
+}
+
+const CPU_X86_64: u32 = 0x0100_0007;
+const CPU_ARM64: u32 = 0x0100_000C;
+
 #[test]
 fn fmi3_package_holds_its_description_and_one_library_per_fmi3_platform() {
-    // FMI 3.0 §2.5.1.4: binaries/<arch>-<os>/; the universal dylib serves both macOS folders.
+    // FMI 3.0 §2.5.1.4: binaries/<arch>-<os>/; each macOS folder holds the
+    // thin slice of its architecture, cut from the universal dylib.
     let dir = scratch_dir("fmi3");
-    let files = [
-        (Platform::Linux64, "a.so", "elf"),
-        (Platform::Win64, "b.dll", "pe"),
-        (Platform::Darwin64, "c.dylib", "macho"),
-    ];
-    for (_, name, content) in files {
-        fs::write(dir.join(name), content).unwrap();
-    }
-    let paths: Vec<_> = files.iter().map(|(p, name, _)| (*p, dir.join(name))).collect();
+    let x86 = thin_macho(CPU_X86_64, "x86_64 slice");
+    let arm = thin_macho(CPU_ARM64, "arm64 slice");
+    // A third CPU type (i386) is ignored, as FMI 3.0 has no folder for it here.
+    let universal = fat_macho(&[(CPU_X86_64, x86.clone()), (7, thin_macho(7, "i386")), (CPU_ARM64, arm.clone())]);
+    fs::write(dir.join("a.so"), "elf").unwrap();
+    fs::write(dir.join("b.dll"), "pe").unwrap();
+    fs::write(dir.join("c.dylib"), &universal).unwrap();
+    let files = [(Platform::Linux64, "a.so"), (Platform::Win64, "b.dll"), (Platform::Darwin64, "c.dylib")];
+    let paths: Vec<_> = files.iter().map(|(p, name)| (*p, dir.join(name))).collect();
     let binaries: Vec<_> = paths.iter().map(|(p, path)| (*p, path.as_path())).collect();
     let fmu = Edition::Fmi3.fmu_path(&dir, MODEL_IDENTIFIER);
     assert!(fmu.ends_with("fmi3/Helicopter.fmu"));
@@ -625,19 +698,57 @@ fn fmi3_package_holds_its_description_and_one_library_per_fmi3_platform() {
             "modelDescription.xml"
         ]
     );
-    let mut read = |name: &str| {
-        let mut text = String::new();
-        archive.by_name(name).unwrap().read_to_string(&mut text).unwrap();
-        text
+    let mut bytes = |name: &str| {
+        let mut data = Vec::new();
+        archive.by_name(name).unwrap().read_to_end(&mut data).unwrap();
+        data
     };
+    assert_eq!(bytes("binaries/x86_64-darwin/Helicopter.dylib"), x86);
+    assert_eq!(bytes("binaries/aarch64-darwin/Helicopter.dylib"), arm);
+    let mut read = |name: &str| String::from_utf8(bytes(name)).unwrap();
     assert_eq!(read("modelDescription.xml"), helicopter().fmi3.xml);
-    assert_eq!(read("binaries/x86_64-darwin/Helicopter.dylib"), "macho");
-    assert_eq!(read("binaries/aarch64-darwin/Helicopter.dylib"), "macho");
     let html = read("documentation/index.html");
     assert!(html.contains("FMI 3.0") && !html.contains("(FMI 2.0 ") && html.contains("Array variables"));
     assert!(html.contains(helicopter().fmi3.instantiation_token));
     for v in helicopter().fmi3.variables {
         assert!(html.contains(&format!("<code>{}</code>", v.name)), "{} not documented", v.name);
     }
+    fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn fmi3_macos_folders_take_only_what_the_library_holds() {
+    let dir = scratch_dir("fmi3-darwin");
+    let fmu = Edition::Fmi3.fmu_path(&dir, MODEL_IDENTIFIER);
+    let entries = |library: &[u8]| -> Result<Vec<(String, Vec<u8>)>, String> {
+        let path = dir.join("lib.dylib");
+        fs::write(&path, library).unwrap();
+        write_edition_fmu(helicopter(), Edition::Fmi3, &[(Platform::Darwin64, &path)], &fmu)
+            .map_err(|e| e.to_string())?;
+        let mut archive = zip::ZipArchive::new(fs::File::open(&fmu).unwrap()).unwrap();
+        let names: Vec<String> =
+            archive.file_names().map(|n| n.unwrap().into_owned()).filter(|n| n.starts_with("binaries/")).collect();
+        Ok(names
+            .into_iter()
+            .map(|n| {
+                let mut data = Vec::new();
+                archive.by_name(&n).unwrap().read_to_end(&mut data).unwrap();
+                (n, data)
+            })
+            .collect())
+    };
+    // A library built on and for one Mac (thin): only its architecture's folder.
+    let arm = thin_macho(CPU_ARM64, "arm64 only");
+    assert_eq!(entries(&arm).unwrap(), [("binaries/aarch64-darwin/Helicopter.dylib".to_string(), arm)]);
+    // Not a Mach-O, a slice outside the file, a slice of another CPU type: refused, nothing written.
+    fs::remove_file(&fmu).unwrap();
+    let error = entries(b"macho").unwrap_err();
+    assert!(error.contains("not a Mach-O library"), "{error}");
+    let mut cut = fat_macho(&[(CPU_X86_64, thin_macho(CPU_X86_64, "x"))]);
+    cut.truncate(4100);
+    assert!(entries(&cut).unwrap_err().contains("outside the file"));
+    let lying = fat_macho(&[(CPU_X86_64, thin_macho(CPU_ARM64, "arm"))]);
+    assert!(entries(&lying).unwrap_err().contains("not a 64-bit Mach-O of that CPU type"));
+    assert!(!fmu.exists(), "a refused library left an archive");
     fs::remove_dir_all(&dir).ok();
 }

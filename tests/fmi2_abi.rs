@@ -154,7 +154,7 @@ fn wrong_guid_and_type_are_refused_with_a_message() {
 }
 
 #[test]
-fn incomplete_callbacks_get_null_and_say_what_is_missing() {
+fn only_a_missing_struct_or_logger_is_refused() {
     let name = CString::new("callbacks").unwrap();
     for fmu in every_fmu() {
         let guid = CString::new(fmu.guid).unwrap();
@@ -167,24 +167,160 @@ fn incomplete_callbacks_get_null_and_say_what_is_missing() {
         let without_logger = CallbackFunctions { logger: None, ..*complete };
         assert!(instantiate(&without_logger).is_null(), "{}: logger = NULL accepted", fmu.model_identifier());
         assert_eq!(logger.len(), 0, "a message reached a logger that was not given");
+        // FMI 2.0.5 section 2.1.5: with canNotUseMemoryManagementFunctions = true
+        // (declared) allocateMemory and freeMemory are not used and may be NULL;
+        // stepFinished may always be NULL (it is in `complete`).
         let cases = [
-            ("allocateMemory", CallbackFunctions { allocate_memory: None, ..*complete }),
-            ("freeMemory", CallbackFunctions { free_memory: None, ..*complete }),
-            (
-                "allocateMemory and freeMemory",
-                CallbackFunctions { allocate_memory: None, free_memory: None, ..*complete },
-            ),
+            ("complete", CallbackFunctions { ..*complete }),
+            ("allocateMemory = NULL", CallbackFunctions { allocate_memory: None, ..*complete }),
+            ("freeMemory = NULL", CallbackFunctions { free_memory: None, ..*complete }),
+            ("both NULL", CallbackFunctions { allocate_memory: None, free_memory: None, ..*complete }),
         ];
-        for (missing, functions) in cases {
-            assert!(instantiate(&functions).is_null(), "{}: {missing} = NULL accepted", fmu.model_identifier());
-            let (status, _, message) = logger.last().expect("no message");
-            assert_eq!(status, Status::Error as c_int);
-            assert!(message.contains(&format!("lack {missing}:")) && message.contains("2.1.5"), "{message}");
+        for (what, functions) in cases {
+            let c = instantiate(&functions);
+            assert!(!c.is_null(), "{}: {what} refused: {:?}", fmu.model_identifier(), logger.last());
+            unsafe { fmi2FreeInstance(c) };
         }
-        // stepFinished may be NULL (it is in `complete`), and nothing else is needed.
-        let c = instantiate(complete);
-        assert!(!c.is_null(), "{}: complete callbacks refused", fmu.model_identifier());
-        unsafe { fmi2FreeInstance(c) };
+    }
+}
+
+/// The callbacks fmusim 0.8 passes (issue 24): a logger, allocateMemory =
+/// freeMemory = stepFinished = NULL, its own componentEnvironment, and
+/// fmuResourceLocation = NULL. Every FMU runs a Co-Simulation (1 s at 10 ms)
+/// and, where it offers one, a Model Exchange simulation (forward Euler, as
+/// fmusim's Euler solver does) to fmi2Terminate and fmi2FreeInstance, every
+/// call fmi2OK; the Model Exchange states end where Co-Simulation's do (the
+/// FMU steps exactly), within Euler's error.
+#[test]
+fn fmusim_callbacks_run_every_fmu_to_the_end() {
+    for description in every_fmu() {
+        let cs = FmusimRun::new(description, FMI2_CO_SIMULATION);
+        cs.start(1.0);
+        for k in 0..100 {
+            assert_eq!(unsafe { fmi2DoStep(cs.c, k as f64 * 0.01, 0.01, 1) }, Status::Ok, "{}", cs.id());
+        }
+        cs.finish();
+        if !description.info().model_exchange {
+            continue;
+        }
+        let me = FmusimRun::new(description, FMI2_MODEL_EXCHANGE);
+        let end = 0.02;
+        me.start(end);
+        let states = me.euler(end, 1e-6);
+        me.finish();
+        let reference = FmusimRun::new(description, FMI2_CO_SIMULATION);
+        reference.start(end);
+        assert_eq!(unsafe { fmi2DoStep(reference.c, 0.0, end, 1) }, Status::Ok);
+        let exact = reference.states();
+        reference.finish();
+        let scale = exact.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(scale > 0.0, "{}: the run moved nothing", me.id());
+        for (k, (a, b)) in states.iter().zip(&exact).enumerate() {
+            assert!((a - b).abs() <= 1e-3 * scale, "{}: state {k}: Euler {a}, exact {b}", me.id());
+        }
+    }
+}
+
+/// One instance made with fmusim's callbacks.
+struct FmusimRun {
+    description: &'static Description,
+    c: Fmi2Component,
+    logger: Logger,
+}
+
+impl FmusimRun {
+    fn new(description: &'static Description, fmu_type: c_int) -> FmusimRun {
+        let mut logger = Logger::new();
+        // The logger records into its own environment, as fmusim's does.
+        *logger.callbacks =
+            CallbackFunctions { allocate_memory: None, free_memory: None, step_finished: None, ..*logger.callbacks };
+        let name = CString::new(description.model_identifier()).unwrap();
+        let guid = CString::new(description.guid).unwrap();
+        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmu_type, guid.as_ptr(), null(), &*logger.callbacks, 0, 0) };
+        assert!(!c.is_null(), "{} ({fmu_type}): refused: {:?}", description.model_identifier(), logger.last());
+        FmusimRun { description, c, logger }
+    }
+
+    fn id(&self) -> String {
+        format!("{} {:?}", self.description.model_identifier(), self.logger.last())
+    }
+
+    /// SetupExperiment(0, stop), a command that moves the states, initialization.
+    fn start(&self, stop: f64) {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 1, stop), Status::Ok, "{}", self.id());
+            assert_eq!(fmi2EnterInitializationMode(self.c), Status::Ok, "{}", self.id());
+            let command = ["u_ref", "delta_col", "u", "altitude"]
+                .into_iter()
+                .find_map(|name| self.description.variables.by_name(name).filter(|v| v.causality == Causality::Input));
+            if let Some(input) = command {
+                assert_eq!(fmi2SetReal(self.c, &input.value_reference, 1, &0.05), Status::Ok, "{}", self.id());
+            }
+            assert_eq!(fmi2ExitInitializationMode(self.c), Status::Ok, "{}", self.id());
+        }
+    }
+
+    fn states(&self) -> Vec<f64> {
+        let names = ["u", "v", "p", "q", "phi", "theta", "a", "b", "w", "r", "r_fb", "c", "d"];
+        let vrs: Vec<u32> =
+            names.iter().map(|n| self.description.variables.by_name(n).unwrap().value_reference).collect();
+        let mut x = vec![f64::NAN; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), x.as_mut_ptr()) }, Status::Ok);
+        x
+    }
+
+    /// The event iteration of fmusim's Model Exchange loop.
+    fn event_iteration(&self) -> Option<f64> {
+        let mut info = EventInfo {
+            new_discrete_states_needed: FMI2_TRUE,
+            terminate_simulation: FMI2_FALSE,
+            nominals_of_continuous_states_changed: FMI2_FALSE,
+            values_of_continuous_states_changed: FMI2_FALSE,
+            next_event_time_defined: FMI2_FALSE,
+            next_event_time: 0.0,
+        };
+        while info.new_discrete_states_needed != FMI2_FALSE {
+            assert_eq!(unsafe { fmi2NewDiscreteStates(self.c, &mut info) }, Status::Ok, "{}", self.id());
+            assert_eq!(info.terminate_simulation, FMI2_FALSE);
+        }
+        assert_eq!(unsafe { fmi2EnterContinuousTimeMode(self.c) }, Status::Ok, "{}", self.id());
+        (info.next_event_time_defined != FMI2_FALSE).then_some(info.next_event_time)
+    }
+
+    /// Forward Euler from 0 to `end` with step `h`, entering event mode at each time event.
+    fn euler(&self, end: f64, h: f64) -> Vec<f64> {
+        let nx = self.description.variables.n_continuous_states();
+        let (mut x, mut dx) = (vec![0.0; nx], vec![0.0; nx]);
+        let mut next_event = self.event_iteration();
+        let steps = (end / h).round() as usize;
+        for k in 1..=steps {
+            unsafe {
+                assert_eq!(fmi2GetContinuousStates(self.c, x.as_mut_ptr(), nx), Status::Ok);
+                assert_eq!(fmi2GetDerivatives(self.c, dx.as_mut_ptr(), nx), Status::Ok, "{}", self.id());
+                let t = k as f64 * h;
+                x.iter_mut().zip(&dx).for_each(|(x, dx)| *x += h * dx);
+                assert_eq!(fmi2SetTime(self.c, t), Status::Ok, "{}", self.id());
+                assert_eq!(fmi2SetContinuousStates(self.c, x.as_ptr(), nx), Status::Ok, "{}", self.id());
+                let (mut enter, mut stop) = (FMI2_TRUE, FMI2_TRUE);
+                assert_eq!(fmi2CompletedIntegratorStep(self.c, 1, &mut enter, &mut stop), Status::Ok);
+                assert_eq!((enter, stop), (FMI2_FALSE, FMI2_FALSE));
+                if next_event.is_some_and(|e| t >= e - 1e-12) {
+                    assert_eq!(fmi2EnterEventMode(self.c), Status::Ok, "{}", self.id());
+                    next_event = self.event_iteration();
+                }
+            }
+        }
+        self.states()
+    }
+
+    fn finish(&self) {
+        assert_eq!(unsafe { fmi2Terminate(self.c) }, Status::Ok, "{}", self.id());
+    }
+}
+
+impl Drop for FmusimRun {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) };
     }
 }
 
@@ -235,7 +371,9 @@ fn null_pointers_and_unknown_references(fmu: Fmu) {
     assert_eq!(unsafe { fmi2GetReal(fmu.c, null(), 0, null_mut()) }, Status::Ok);
     assert_eq!(unsafe { fmi2SetString(fmu.c, null(), 0, null()) }, Status::Ok);
     let strings = [null::<c_char>()];
-    fmu.refused(unsafe { fmi2SetString(fmu.c, &u, 1, strings.as_ptr()) }, "not a String variable");
+    fmu.refused(unsafe { fmi2SetString(fmu.c, &u, 1, strings.as_ptr()) }, "a string value is NULL");
+    let text = c"x";
+    fmu.refused(unsafe { fmi2SetString(fmu.c, &u, 1, [text.as_ptr()].as_ptr()) }, "not a String variable");
     fmu.refused(unsafe { fmi2GetFMUstate(fmu.c, null_mut()) }, "FMUstate");
     fmu.refused(unsafe { fmi2FreeFMUstate(fmu.c, null_mut()) }, "FMUstate");
     fmu.refused(unsafe { fmi2SerializedFMUstateSize(fmu.c, null_mut(), &mut 0) }, "FMU state");
@@ -351,7 +489,10 @@ fn fmu_state_round_trips(description: &'static Description) {
         *byte = (seed >> 16) as Fmi2Byte;
     }
     let mut bad: Fmi2FmuState = null_mut();
-    fresh.refused(unsafe { fmi2DeSerializeFMUstate(fresh.c, junk.as_ptr(), size, &mut bad) }, "not a heli-fmu");
+    fresh.refused(
+        unsafe { fmi2DeSerializeFMUstate(fresh.c, junk.as_ptr(), size, &mut bad) },
+        "not a serialized state of this FMU",
+    );
     assert!(bad.is_null());
     fresh.refused(unsafe { fmi2DeSerializeFMUstate(fresh.c, blob.as_ptr(), size - 3, &mut bad) }, "serialized state");
     let mut corrupt = blob.clone();
@@ -528,8 +669,9 @@ fn start_values_come_from_the_table() {
         if description.model_identifier() == "Helicopter" {
             // 4 enumerations/boolean + 13 Q + 4 R + seed + 13 sigma + period + 10 inputs, then the digital
             // controller's 4 + 4 delta_max + weights + 13 x_max, and 3 gust inputs; then the 44 scales of
-            // the flown plant and the 44 of the design model (issue 18).
-            assert_eq!(checked, 46 + 22 + 3 + 2 * 44);
+            // the flown plant and the 44 of the design model (issue 18); the 13 initial states (the state
+            // outputs' start values, issue 24).
+            assert_eq!(checked, 46 + 22 + 3 + 2 * 44 + 13);
         }
     }
 }
@@ -847,4 +989,139 @@ fn bad_digital_controller_parameters_are_refused_by_name() {
     // Still in initialization mode, and usable once the weights are fixed.
     assert_eq!(fmu.set("Q[1]", 1.0), Status::Ok);
     assert_eq!(fmu.set("Q[9]", 1.0), Status::Ok);
+}
+
+/// The caps on the work of one call (issue 24, docs/IMPORTERS.md "One call,
+/// bounded work"), written out here: 2.5·10⁵ noise or controller samples per
+/// step and per fmi2NewDiscreteStates, 10⁶ turbulence samples per step. At
+/// each cap the largest accepted argument is accepted (a step over cap + ½
+/// periods crosses `cap` samples), one more sample is refused with the
+/// message that names the cap, and the refusal changes nothing (the accepted
+/// call follows on the same instance). Not a timing test: the time these
+/// calls take is in BENCHMARKS.md.
+#[test]
+fn every_call_s_work_is_capped() {
+    const SAMPLES: f64 = 250_000.0;
+    const TURBULENCE: f64 = 1_000_000.0;
+    struct Case {
+        what: &'static str,
+        fmu: fn() -> &'static Description,
+        setup: &'static [(&'static str, f64)],
+        digital: bool,
+        period: f64,
+        cap: f64,
+        message: &'static str,
+    }
+    let noise: &[(&str, f64)] = &[("noise_std[1]", 0.1), ("noise_std[5]", 0.01)];
+    let fine: &[(&str, f64)] = &[("noise_std[1]", 0.1), ("noise_period", 1e-6)];
+    let cases = [
+        Case {
+            what: "HelicopterController, noise on",
+            fmu: heli_fmu::description::controller,
+            setup: noise,
+            digital: false,
+            period: 0.01,
+            cap: SAMPLES,
+            message: "noise samples (noise_period = 0.01); at most 250000 per step",
+        },
+        Case {
+            what: "Helicopter, continuous LQR, noise on",
+            fmu: helicopter,
+            setup: noise,
+            digital: false,
+            period: 0.01,
+            cap: SAMPLES,
+            message: "noise samples (noise_period = 0.01); at most 250000 per step",
+        },
+        Case {
+            what: "Helicopter, digital",
+            fmu: helicopter,
+            setup: &[],
+            digital: true,
+            period: 0.01,
+            cap: SAMPLES,
+            message: "controller samples (sample_period = 0.01); at most 250000 per step",
+        },
+        Case {
+            what: "Helicopter, digital, noise_period 1e-6 s",
+            fmu: helicopter,
+            setup: fine,
+            digital: true,
+            period: 1e-6,
+            cap: SAMPLES,
+            message: "noise samples (noise_period = 0.000001); at most 250000 per step",
+        },
+        Case {
+            what: "Turbulence",
+            fmu: heli_fmu::description::turbulence,
+            setup: &[],
+            digital: false,
+            period: 0.01,
+            cap: TURBULENCE,
+            message: "noise samples (sample_period = 0.01 s); at most 1000000 per step",
+        },
+    ];
+    for case in &cases {
+        let fmu = Fmu::of((case.fmu)());
+        for &(name, value) in case.setup {
+            assert_eq!(fmu.set(name, value), Status::Ok, "{}: {name}", case.what);
+        }
+        if case.digital {
+            assert_eq!(unsafe { fmi2SetInteger(fmu.c, &fmu.vr("controller_type"), 1, &2) }, Status::Ok);
+        }
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(fmu.c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+            assert_eq!(fmi2EnterInitializationMode(fmu.c), Status::Ok);
+            assert_eq!(fmi2ExitInitializationMode(fmu.c), Status::Ok);
+        }
+        let before = fmu.output_bits();
+        fmu.refused(fmu.step(0.0, (case.cap + 1.5) * case.period), case.message);
+        assert_eq!(fmu.output_bits(), before, "{}: the refused step changed the outputs", case.what);
+        assert_eq!(fmu.step(0.0, (case.cap + 0.5) * case.period), Status::Ok, "{}: {}", case.what, fmu.last_error());
+    }
+
+    // Model Exchange: the events and noise samples one fmi2NewDiscreteStates handles.
+    for (what, setup, period, message) in [
+        ("digital, overdue controller samples", &[][..], 0.01, "time events are overdue"),
+        ("digital, noise_period 1e-6 s, overdue noise samples", fine, 1e-6, "noise samples (noise_period = 0.000001)"),
+    ] {
+        // An instance whose first event comes `samples` periods late:
+        // fmi2NewDiscreteStates's status there, and the last message. (FMI
+        // 2.0.5 §3.2.3 allows fmi2SetTime in Event Mode only for a pure
+        // discrete-time FMU, so each case starts anew.)
+        let late_event = |samples: f64| {
+            let logger = Logger::new();
+            let c = logger.instantiate("me", FMI2_MODEL_EXCHANGE, helicopter().guid, false);
+            let vr = |name: &str| helicopter().variables.by_name(name).unwrap().value_reference;
+            let mut info = EventInfo {
+                new_discrete_states_needed: 0,
+                terminate_simulation: 0,
+                nominals_of_continuous_states_changed: 0,
+                values_of_continuous_states_changed: 0,
+                next_event_time_defined: 0,
+                next_event_time: 0.0,
+            };
+            unsafe {
+                assert_eq!(fmi2SetInteger(c, &vr("controller_type"), 1, &2), Status::Ok);
+                for &(name, value) in setup {
+                    assert_eq!(fmi2SetReal(c, &vr(name), 1, &value), Status::Ok);
+                }
+                assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), Status::Ok);
+                assert_eq!(fmi2EnterInitializationMode(c), Status::Ok);
+                assert_eq!(fmi2ExitInitializationMode(c), Status::Ok);
+                assert_eq!(fmi2NewDiscreteStates(c, &mut info), Status::Ok);
+                assert_eq!(fmi2EnterContinuousTimeMode(c), Status::Ok);
+                assert_eq!(fmi2SetTime(c, samples * period), Status::Ok);
+                assert_eq!(fmi2EnterEventMode(c), Status::Ok);
+                let status = fmi2NewDiscreteStates(c, &mut info);
+                fmi2FreeInstance(c);
+                (status, logger.last().map(|(_, _, m)| m).unwrap_or_default())
+            }
+        };
+        let (status, refusal) = late_event(SAMPLES + 1.5);
+        assert_eq!(status, Status::Error, "{what}");
+        assert!(refusal.contains(message) && refusal.contains("at most 250000"), "{what}: {refusal}");
+        let (status, last) = late_event(SAMPLES + 0.5);
+        assert_eq!(status, Status::Ok, "{what}: {last}");
+    }
 }

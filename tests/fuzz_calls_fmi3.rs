@@ -1,6 +1,7 @@
 //! Random FMI 3.0 call sequences through the C ABI (issue 17), for every FMU
 //! of the library and each kind of instance it offers (Co-Simulation without
-//! event mode, with event mode and early return, Model Exchange): every call
+//! event mode, with event mode and early return, Model Exchange, Scheduled
+//! Execution with activations on, off and beside the clock's ticks): every call
 //! returns the status a reference model of the FMI 3.0 state machine predicts,
 //! a refused call changes nothing (the serialised FMU state is byte for byte
 //! the same before and after it, and the state too), and every case ends
@@ -34,8 +35,7 @@ mod fmi3;
 use fmi3::api::*;
 
 use fmi3::{Family, Fmi3, Kind, Var};
-use heli_fmu::description::{Causality, Description, ValueType};
-use heli_fmu::models;
+use heli_fmu::description::{Causality, Description, Initial, ValueType};
 use proptest::prelude::*;
 use std::ptr::{null, null_mut};
 use std::time::Duration;
@@ -48,6 +48,11 @@ enum Call {
     EnterStepMode,
     UpdateDiscreteStates,
     EnterContinuousTimeMode,
+    /// fmi3EvaluateDiscreteStates.
+    EvaluateDiscreteStates,
+    /// fmi3GetDirectionalDerivative (or, `true`, fmi3GetAdjointDerivative) of
+    /// the Float64 variable `unknown % count` by `known % count`, seed 1.
+    Derivative(usize, usize, bool),
     /// fmi3DoStep from the current time.
     Step(f64),
     /// fmi3DoStep from the current time plus an offset (not the current time).
@@ -67,6 +72,14 @@ enum Call {
     SetElement(usize, usize),
     SetInt64(usize, i64),
     SetBoolean(usize, bool),
+    /// fmi3ActivateModelPartition at the next tick plus this many ticks (0: the next tick).
+    Activate(i8),
+    /// fmi3ActivateModelPartition half a tick after the next tick.
+    ActivateOffGrid,
+    /// fmi3GetIntervalDecimal of the clock (or of nothing, where the FMU has none).
+    GetInterval,
+    /// fmi3GetClock / fmi3SetClock of the clock (or of nothing).
+    ClockAccess(bool),
     GetState,
     SetState,
     FreeState,
@@ -103,6 +116,8 @@ fn call() -> impl Strategy<Value = Call> {
         1 => Just(Call::EnterStepMode),
         1 => Just(Call::UpdateDiscreteStates),
         1 => Just(Call::EnterContinuousTimeMode),
+        1 => Just(Call::EvaluateDiscreteStates),
+        2 => (any::<usize>(), any::<usize>(), any::<bool>()).prop_map(|(u, k, a)| Call::Derivative(u, k, a)),
         3 => value().prop_map(Call::Step),
         1 => (value(), prop_oneof![Just(0.5), Just(-0.5), Just(1.0)]).prop_map(|(h, o)| Call::StepElsewhere(h, o)),
         2 => prop_oneof![Just(0.0), Just(1e-4), Just(1e-3), Just(0.004), Just(-0.5)].prop_map(Call::SetTime),
@@ -114,6 +129,10 @@ fn call() -> impl Strategy<Value = Call> {
         1 => (any::<usize>(), 1..200usize).prop_map(|(i, k)| Call::SetElement(i, k)),
         1 => (any::<usize>(), -1..5i64).prop_map(|(i, v)| Call::SetInt64(i, v)),
         1 => (any::<usize>(), any::<bool>()).prop_map(|(i, v)| Call::SetBoolean(i, v)),
+        3 => prop_oneof![6 => Just(0i8), 1 => Just(-1i8), 1 => Just(1i8), 1 => Just(-3i8)].prop_map(Call::Activate),
+        1 => Just(Call::ActivateOffGrid),
+        1 => Just(Call::GetInterval),
+        1 => any::<bool>().prop_map(Call::ClockAccess),
         1 => Just(Call::GetState),
         1 => Just(Call::SetState),
         1 => Just(Call::FreeState),
@@ -133,6 +152,7 @@ enum Phase {
     EventMode,
     ContinuousTimeMode,
     StepMode,
+    ClockActivationMode,
     Terminated,
 }
 
@@ -142,10 +162,17 @@ struct Model {
     start: f64,
     stop: Option<f64>,
     time: f64,
+    /// Scheduled Execution: how many ticks were activated (the next is `start + ticks·T`).
+    ticks: u64,
 }
 
 impl Model {
-    const NEW: Model = Model { phase: Phase::Instantiated, start: 0.0, stop: None, time: 0.0 };
+    const NEW: Model = Model { phase: Phase::Instantiated, start: 0.0, stop: None, time: 0.0, ticks: 0 };
+
+    /// The time of the next tick plus `offset` ticks.
+    fn tick(&self, interval: f64, offset: f64) -> f64 {
+        self.start + (self.ticks as f64 + offset) * interval
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -193,22 +220,35 @@ fn judge_set(d: &Description, kind: Kind, phase: Phase, v: &Var, value: f64, del
     } else {
         &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode]
     };
-    if !phases.contains(&phase) {
+    if !phases.contains(&phase) && phase != ClockActivationMode {
         return Verdict::Forbidden("no fmi3Set{VariableType} in this state");
     }
     if delta != 0 {
         return Verdict::Forbidden("nValues is not the element count");
     }
+    let first = d.variables.by_value_reference(v.vr).unwrap();
+    // A continuous-time state (the state outputs): settable in Continuous-Time
+    // Mode of Model Exchange (§3.2.1) and in Event Mode (§2.3.5, reinit =
+    // false, the default), which Co-Simulation with event mode has too.
+    let is_state = d.variables.all().iter().any(|x| x.derivative_of == Some(v.vr));
+    let state = match phase {
+        ContinuousTimeMode => kind == Kind::ModelExchange && is_state,
+        _ => is_state,
+    };
     let allowed = match (causality(d, v), phase) {
         (Causality::Parameter, Instantiated | InitializationMode) => true,
-        (Causality::Input, InitializationMode | EventMode | StepMode) => true,
+        // initial = exact (the state outputs: the initial states, §2.3.2, §2.3.3).
+        (Causality::Output, Instantiated | InitializationMode) => first.initial == Some(Initial::Exact),
+        // Continuous-time states: Continuous-Time Mode (§3.2.1) and Event Mode
+        // (§2.3.5, reinit = false, the default).
+        (Causality::Output, ContinuousTimeMode | EventMode) => state,
+        (Causality::Input, InitializationMode | EventMode | StepMode | ClockActivationMode) => true,
         // Continuous-Time Mode: continuous inputs (all Float64 inputs here are continuous).
         (Causality::Input, ContinuousTimeMode) => !discrete,
         // Instantiated lists initial = exact or approx, which inputs do not declare.
         (Causality::Input, Instantiated) => return Verdict::Unspecified("an input in Instantiated"),
         _ => false,
     };
-    let _ = kind;
     if !allowed {
         return Verdict::Forbidden("the state's list excludes this variable");
     }
@@ -221,6 +261,65 @@ fn judge_set(d: &Description, kind: Kind, phase: Phase, v: &Var, value: f64, del
         return Verdict::Legal(CONSTRAINT_FAILURES);
     }
     Verdict::Legal(&[])
+}
+
+/// Why the FMU refuses a derivative in Initialization Mode that the text lists
+/// (docs/FMI3.md): a design result or initial value by a parameter.
+const NOT_PROVIDED: &[&str] = &["is not provided", "invalid parameter", "controller design failed"];
+
+/// A directional or adjoint derivative of `unknown` by `known` in `phase`
+/// (FMI 3.0 §2.2.12 for the unknowns, §2.4.8 for the knowns).
+fn judge_derivative(d: &Description, kind: Kind, phase: Phase, unknown: &Var, known: &Var) -> Verdict {
+    use Phase::*;
+    let element = |vr: u32| d.variables.by_value_reference(vr).unwrap();
+    let (u, k) = (element(unknown.vr), element(known.vr));
+    let modelled = u.causality == Causality::Output || u.derivative_of.is_some();
+    match phase {
+        Instantiated => Verdict::Forbidden("no derivatives in Instantiated"),
+        InitializationMode => {
+            if u.initial_dependencies.is_none() {
+                return Verdict::Forbidden("Initialization Mode: the unknowns are the InitialUnknowns");
+            }
+            let known_here = matches!(k.causality, Causality::Input | Causality::Independent)
+                || k.initial == Some(heli_fmu::description::Initial::Exact);
+            if !known_here {
+                return Verdict::Forbidden("Initialization Mode: the knowns are inputs and exact variables");
+            }
+            // Served: an output or state derivative by an input, and every entry
+            // its InitialUnknown's dependencies leave out (zero). The rest, the
+            // documented refusal.
+            let declared = |ue: u32, ke: u32| match &element(ue).initial_dependencies {
+                Some(heli_fmu::description::Dependencies::Only(list)) => list.contains(&ke),
+                _ => true,
+            };
+            let refused = !(k.causality == Causality::Input && modelled)
+                && unknown.elements.iter().any(|&ue| known.elements.iter().any(|&ke| declared(ue, ke)));
+            if refused {
+                Verdict::Legal(NOT_PROVIDED)
+            } else {
+                Verdict::Legal(BUILD_FAILURES)
+            }
+        }
+        _ => {
+            let me = kind == Kind::ModelExchange;
+            let is_state = |v: &heli_fmu::description::Variable| {
+                d.variables.all().iter().any(|x| x.derivative_of == Some(v.value_reference))
+            };
+            if !(u.causality == Causality::Output || u.derivative_of.is_some()) {
+                return Verdict::Forbidden("the unknowns are outputs and state derivatives");
+            }
+            if k.causality == Causality::Input || (me && is_state(k)) {
+                if u.derivative_of.is_some() && !me {
+                    return Verdict::Unspecified("a state derivative in Co-Simulation (not served)");
+                }
+                return Verdict::Legal(&[]);
+            }
+            if k.causality == Causality::Parameter {
+                return Verdict::Unspecified("a parameter as a known after initialization (not served)");
+            }
+            Verdict::Forbidden("the knowns are inputs, states and parameters")
+        }
+    }
 }
 
 fn judge_step(m: &Model, t: f64, h: f64) -> Verdict {
@@ -291,7 +390,31 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         }
     };
     let nx = d.variables.n_continuous_states();
+    let se = kind == Kind::ScheduledExecution;
     match call {
+        // §5.2.1: strictly increasing activation times, once per tick, at the
+        // clock's ticks (constant interval from the start time).
+        Call::Activate(offset) if se => {
+            let verdict = if *offset == 0 { Verdict::Legal(&[]) } else { Verdict::Forbidden("not the next tick") };
+            only(&[ClockActivationMode], "Clock Activation Mode only", verdict)
+        }
+        Call::ActivateOffGrid if se => {
+            only(&[ClockActivationMode], "Clock Activation Mode only", Verdict::Forbidden("off the clock's grid"))
+        }
+        Call::Activate(_) | Call::ActivateOffGrid => Verdict::Forbidden("Scheduled Execution only"),
+        // The constant clock's interval: Initialization Mode only (§2.2.8, §5.2.1).
+        Call::GetInterval if se => only(&[InitializationMode], "Initialization Mode only", Verdict::Legal(&[])),
+        // No clock: the call names none (nValueReferences = 0), so where the
+        // functions are allowed (§2.3.3, §2.3.5) there is nothing to refuse.
+        Call::GetInterval => {
+            only(&[InitializationMode, EventMode], "no clock", Verdict::Unspecified("no clock, none named"))
+        }
+        // Without clocks the call names none: nothing to refuse in Event Mode,
+        // where fmi3GetClock / fmi3SetClock are allowed (§2.3.5).
+        Call::ClockAccess(_) if d.fmi3.clock.is_none() => {
+            only(&[EventMode], "Event Mode only", Verdict::Unspecified("no clock, none named"))
+        }
+        Call::ClockAccess(_) => Verdict::Forbidden("no clock that fmi3GetClock / fmi3SetClock act on"),
         Call::EnterInitialization(start, stop) => {
             if phase != Instantiated {
                 return Verdict::Forbidden("only in Instantiated");
@@ -304,9 +427,8 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         Call::ExitInitialization => {
             only(&[InitializationMode], "only in Initialization Mode", Verdict::Legal(BUILD_FAILURES))
         }
-        Call::EnterEventMode if me => {
-            only(&[EventMode, ContinuousTimeMode], "ME: from Continuous-Time Mode", Verdict::Legal(&[]))
-        }
+        // §3.2.1: Continuous-Time Mode lists fmi3EnterEventMode; Event Mode does not (§2.3.5).
+        Call::EnterEventMode if me => only(&[ContinuousTimeMode], "ME: from Continuous-Time Mode", Verdict::Legal(&[])),
         Call::EnterEventMode if events => only(&[StepMode], "CS: from Step Mode", Verdict::Legal(&[])),
         Call::EnterEventMode => Verdict::Forbidden("eventModeUsed = false"),
         Call::EnterStepMode if events => only(&[EventMode], "from Event Mode", Verdict::Legal(&[])),
@@ -316,11 +438,20 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         }
         Call::UpdateDiscreteStates => Verdict::Forbidden("no event mode"),
         Call::EnterContinuousTimeMode if me => only(&[EventMode], "from Event Mode", Verdict::Legal(&[])),
+        // §2.3.5: Event Mode only, where without providesEvaluateDiscreteStates it
+        // is ignored (the FMU's documented reading, tests/state_table_fmi3.rs).
+        Call::EvaluateDiscreteStates if me || events => only(&[EventMode], "Event Mode only", Verdict::Legal(&[])),
+        Call::EvaluateDiscreteStates => Verdict::Forbidden("no event mode"),
+        Call::Derivative(u, k, _) => match (nth(&vars.float64, *u), nth(&vars.float64, *k)) {
+            (Some(unknown), Some(known)) => judge_derivative(d, kind, phase, unknown, known),
+            _ => Verdict::Unspecified("no Float64 variable"),
+        },
         Call::Step(h) if !me => judge_step(m, m.time, *h),
         Call::StepElsewhere(h, offset) if !me => judge_step(m, m.time + offset, *h),
         Call::SetTime(dt) if me => {
             let verdict = if *dt >= 0.0 { Verdict::Legal(&[]) } else { Verdict::Unspecified("before the last event") };
-            only(&[EventMode, ContinuousTimeMode], "Continuous-Time Mode (and Event Mode, lenient)", verdict)
+            // §3.2.1: Continuous-Time Mode only.
+            only(&[ContinuousTimeMode], "Continuous-Time Mode only", verdict)
         }
         Call::SetStates(scale, delta) if me => {
             if phase != ContinuousTimeMode {
@@ -389,9 +520,11 @@ fn judge(d: &Description, kind: Kind, vars: &Vars, m: &Model, state_live: bool, 
         Call::SetState | Call::SerializeRoundTrip if state_live => Verdict::Legal(&[]),
         Call::SetState | Call::SerializeRoundTrip => Verdict::Forbidden("no FMU state (NULL)"),
         Call::DeserializeBytes(_) => Verdict::Forbidden("random bytes"),
-        Call::Terminate => {
-            only(&[EventMode, ContinuousTimeMode, StepMode], "only in super state Initialized", Verdict::Legal(&[]))
-        }
+        Call::Terminate => only(
+            &[EventMode, ContinuousTimeMode, StepMode, ClockActivationMode],
+            "only in super state Initialized",
+            Verdict::Legal(&[]),
+        ),
         Call::Reset => Verdict::Legal(&[]),
     }
 }
@@ -401,10 +534,12 @@ fn advance(kind: Kind, m: &Model, saved: &Option<Model>, call: &Call, last: f64)
     let mut next = *m;
     match call {
         Call::EnterInitialization(start, stop) => {
-            (next.start, next.stop, next.time) = (*start, *stop, *start);
+            (next.start, next.stop, next.time, next.ticks) = (*start, *stop, *start, 0);
             next.phase = Phase::InitializationMode;
         }
         Call::ExitInitialization if kind == Kind::CoSimulation => next.phase = Phase::StepMode,
+        Call::ExitInitialization if kind == Kind::ScheduledExecution => next.phase = Phase::ClockActivationMode,
+        Call::Activate(_) => next.ticks += 1,
         Call::ExitInitialization => next.phase = Phase::EventMode,
         Call::EnterEventMode => next.phase = Phase::EventMode,
         Call::EnterStepMode => next.phase = Phase::StepMode,
@@ -436,6 +571,7 @@ fn observe(fmu: &Fmi3) -> Phase {
         Some("event mode") => Phase::EventMode,
         Some("continuous-time mode") => Phase::ContinuousTimeMode,
         Some("step mode") => Phase::StepMode,
+        Some("clock activation mode") => Phase::ClockActivationMode,
         Some("terminated") => Phase::Terminated,
         _ => panic!("{}: no state in \"{message}\"", fmu.id()),
     }
@@ -522,6 +658,22 @@ fn run(d: &'static Description, kind: Kind, calls: &[Call]) -> Vec<Status> {
                     status
                 }
                 Call::SetTime(dt) => fmi3SetTime(i, model.time + dt),
+                Call::EvaluateDiscreteStates => fmi3EvaluateDiscreteStates(i),
+                Call::Derivative(u, k, adjoint) => match (nth(&vars.float64, *u), nth(&vars.float64, *k)) {
+                    (Some(unknown), Some(known)) => {
+                        let (rows, columns) = (unknown.n(), known.n());
+                        let (n_seed, n_out) = if *adjoint { (rows, columns) } else { (columns, rows) };
+                        let seed = vec![1.0; n_seed];
+                        let mut out = vec![0.0; n_out];
+                        let (u, k, seed, out) = (&unknown.vr, &known.vr, seed.as_ptr(), out.as_mut_ptr());
+                        if *adjoint {
+                            fmi3GetAdjointDerivative(i, u, 1, k, 1, seed, n_seed, out, n_out)
+                        } else {
+                            fmi3GetDirectionalDerivative(i, u, 1, k, 1, seed, n_seed, out, n_out)
+                        }
+                    }
+                    _ => fmi3GetDirectionalDerivative(i, null(), 0, null(), 0, null(), 0, null_mut(), 0),
+                },
                 Call::SetStates(scale, delta) => {
                     let mut x = vec![0.0; nx];
                     if model.phase == Phase::ContinuousTimeMode {
@@ -575,6 +727,35 @@ fn run(d: &'static Description, kind: Kind, calls: &[Call]) -> Vec<Status> {
                     }
                     None => fmi3SetBoolean(i, null(), 0, null(), 0),
                 },
+                Call::Activate(offset) => match &d.fmi3.clock {
+                    Some(c) => fmi3ActivateModelPartition(i, c.value_reference, model.tick(c.interval, *offset as f64)),
+                    None => fmi3ActivateModelPartition(i, 0, 0.0),
+                },
+                Call::ActivateOffGrid => match &d.fmi3.clock {
+                    Some(c) => fmi3ActivateModelPartition(i, c.value_reference, model.tick(c.interval, 0.5)),
+                    None => fmi3ActivateModelPartition(i, 0, 0.5),
+                },
+                Call::GetInterval => match &d.fmi3.clock {
+                    Some(c) => {
+                        let (mut interval, mut qualifier) = (f64::NAN, 0);
+                        let status = fmi3GetIntervalDecimal(i, &c.value_reference, 1, &mut interval, &mut qualifier);
+                        if status == Status::Ok {
+                            assert_eq!(interval, c.interval, "{id}: the declared intervalDecimal");
+                            assert!(qualifier == 1 || qualifier == 2, "{id}: qualifier {qualifier}");
+                        }
+                        status
+                    }
+                    None => fmi3GetIntervalDecimal(i, null(), 0, null_mut(), null_mut()),
+                },
+                Call::ClockAccess(get) => {
+                    let vrs: Vec<u32> = d.fmi3.clock.iter().map(|c| c.value_reference).collect();
+                    let (mut out, flags) = (vec![0u8; vrs.len().max(1)], vec![1u8; vrs.len().max(1)]);
+                    if *get {
+                        fmi3GetClock(i, vrs.as_ptr(), vrs.len(), out.as_mut_ptr())
+                    } else {
+                        fmi3SetClock(i, vrs.as_ptr(), vrs.len(), flags.as_ptr())
+                    }
+                }
                 Call::GetState => fmi3GetFMUState(i, &mut state),
                 Call::SetState => fmi3SetFMUState(i, state),
                 Call::FreeState => fmi3FreeFMUState(i, &mut state),
@@ -663,8 +844,7 @@ fn run_all(calls: Vec<Call>) {
     let (tx, rx) = std::sync::mpsc::channel();
     let case = calls.clone();
     std::thread::spawn(move || {
-        for model in models::ALL {
-            let d = model.description();
+        for d in fmi3::every_fmu() {
             for kind in fmi3::kinds(d) {
                 let statuses = run(d, kind, &case);
                 assert_eq!(statuses.len(), case.len());
@@ -691,6 +871,7 @@ fn sequence() -> impl Strategy<Value = Vec<Call>> {
                 Call::UpdateDiscreteStates,
                 Call::EnterStepMode,
                 Call::EnterContinuousTimeMode,
+                Call::Activate(0),
             ],
         );
         calls
@@ -741,8 +922,54 @@ fn the_model_of_the_fmi3_state_machine_judges_known_calls() {
     assert!(forbidden(Kind::CoSimulation, &at(Instantiated), &Call::GetFloat64(0, 0)));
     assert!(forbidden(Kind::CoSimulation, &at(Terminated), &Call::Terminate));
     assert!(legal(Kind::CoSimulation, &at(Terminated), &Call::Reset));
+    // FMI 3.0 §3.2.1, §2.3.5 (issue 24).
+    assert!(forbidden(Kind::ModelExchange, &at(EventMode), &Call::EnterEventMode), "already in Event Mode");
+    assert!(legal(Kind::ModelExchange, &at(ContinuousTimeMode), &Call::EnterEventMode));
+    assert!(forbidden(Kind::ModelExchange, &at(EventMode), &Call::SetTime(1e-3)), "Continuous-Time Mode only");
+    assert!(forbidden(Kind::CoSimulationWithEvents, &at(StepMode), &Call::EvaluateDiscreteStates));
+    assert!(forbidden(Kind::ModelExchange, &at(ContinuousTimeMode), &Call::EvaluateDiscreteStates));
+    assert!(legal(Kind::ModelExchange, &at(EventMode), &Call::EvaluateDiscreteStates));
+    let k = vars.float64.iter().position(|v| v.name == "K").unwrap();
+    let delta = vars.float64.iter().position(|v| v.name == "delta_lat").unwrap();
+    let judged = |m: &Model, c: &Call| judge(d, Kind::CoSimulation, &vars, m, false, c);
+    assert_eq!(judged(&at(InitializationMode), &Call::Derivative(k, q, false)), Verdict::Legal(NOT_PROVIDED));
+    assert_eq!(judged(&at(InitializationMode), &Call::Derivative(k, u_ref, true)), Verdict::Legal(BUILD_FAILURES));
+    assert_eq!(judged(&at(InitializationMode), &Call::Derivative(delta, u_ref, false)), Verdict::Legal(BUILD_FAILURES));
+    assert!(
+        forbidden(Kind::CoSimulation, &at(InitializationMode), &Call::Derivative(q, u_ref, false)),
+        "Q is no unknown"
+    );
+    assert!(forbidden(Kind::CoSimulation, &at(StepMode), &Call::Derivative(k, u_ref, false)), "K after initialization");
+    assert!(forbidden(Kind::CoSimulation, &at(Instantiated), &Call::Derivative(delta, u_ref, false)));
     let stopped = Model { phase: StepMode, stop: Some(1.0), ..Model::NEW };
     assert!(!legal(Kind::CoSimulation, &stopped, &Call::Step(2.0)), "past stopTime");
+    // The state outputs (issue 24): exact start values before initialization
+    // ends; continuous states in Model Exchange's Continuous-Time and Event Mode.
+    let theta = vars.float64.iter().position(|v| v.name == "theta").unwrap();
+    assert!(legal(Kind::CoSimulation, &at(Instantiated), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(legal(Kind::ModelExchange, &at(InitializationMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(forbidden(Kind::CoSimulation, &at(StepMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(legal(Kind::ModelExchange, &at(ContinuousTimeMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(legal(Kind::ModelExchange, &at(EventMode), &Call::SetFloat64(theta, 0.1, 0)));
+    assert!(forbidden(Kind::ModelExchange, &at(Terminated), &Call::SetFloat64(theta, 0.1, 0)));
+    let delta_lat = vars.float64.iter().position(|v| v.name == "delta_lat").unwrap();
+    assert!(forbidden(Kind::ModelExchange, &at(InitializationMode), &Call::SetFloat64(delta_lat, 0.1, 0)));
+    // Scheduled Execution (HelicopterControllerSE): the next tick only, in Clock Activation Mode.
+    let se = heli_fmu::description::controller_se();
+    let se_vars = Vars::of(se);
+    let judge_se = |m: &Model, c: &Call| judge(se, Kind::ScheduledExecution, &se_vars, m, false, c);
+    let cam = at(ClockActivationMode);
+    assert!(matches!(judge_se(&cam, &Call::Activate(0)), Verdict::Legal(_)));
+    for wrong in [Call::Activate(-1), Call::Activate(1), Call::ActivateOffGrid, Call::Step(0.01), Call::EnterEventMode]
+    {
+        assert!(matches!(judge_se(&cam, &wrong), Verdict::Forbidden(_)), "{wrong:?}");
+    }
+    assert!(matches!(judge_se(&at(InitializationMode), &Call::Activate(0)), Verdict::Forbidden(_)));
+    assert!(matches!(judge_se(&at(InitializationMode), &Call::GetInterval), Verdict::Legal(_)));
+    assert!(matches!(judge_se(&cam, &Call::GetInterval), Verdict::Forbidden(_)));
+    let u = se_vars.float64.iter().position(|v| v.name == "u").unwrap();
+    assert!(matches!(judge_se(&cam, &Call::SetFloat64(u, 1.0, 0)), Verdict::Legal(_)), "a clocked input");
+    assert!(matches!(judge_se(&at(Terminated), &Call::SetFloat64(u, 1.0, 0)), Verdict::Forbidden(_)));
 }
 
 /// A bug the fuzzer found: a parameter value the FMU accepts one by one

@@ -289,7 +289,6 @@ fn run(config: &Config, calls: &[Call]) {
     for (step, call) in calls.iter().enumerate() {
         let p = model.phase;
         let in_any = |phases: &[Phase]| phases.contains(&p);
-        let running = [Event, ContinuousTime, Terminated];
         let (status, legal) = unsafe {
             match call {
                 Call::SetupExperiment(start) => {
@@ -323,7 +322,8 @@ fn run(config: &Config, calls: &[Call]) {
                 }
                 Call::NewDiscreteStates => {
                     let mut info = event_info();
-                    let legal = p == Event && model.due() <= 1e7;
+                    // At most 2.5·10⁵ events at once (docs/IMPORTERS.md).
+                    let legal = p == Event && model.due() <= 2.5e5;
                     let s = fmi2NewDiscreteStates(c, &mut info);
                     if s == Status::Ok {
                         model.handle_events();
@@ -354,7 +354,9 @@ fn run(config: &Config, calls: &[Call]) {
                 }
                 Call::SetTime(arg) => {
                     let t = model.time_of(*arg);
-                    let legal = in_any(&[Event, ContinuousTime]) && model.time_is_legal(t);
+                    // FMI 2.0.5 §3.2.3: Event Mode only for a pure discrete-time
+                    // FMU (condition 8); these have continuous states.
+                    let legal = p == ContinuousTime && model.time_is_legal(t);
                     let s = fmi2SetTime(c, t);
                     if s == Status::Ok {
                         model.time = t;
@@ -374,7 +376,11 @@ fn run(config: &Config, calls: &[Call]) {
                     (fmi2SetContinuousStates(c, x.as_ptr(), x.len()), legal && p == ContinuousTime)
                 }
                 Call::GetDerivatives(n) => {
-                    (fmi2GetDerivatives(c, buffer.as_mut_ptr(), *n), *n == N_STATES && in_any(&running))
+                    // FMI 2.0.5 §3.2.3: Initialization Mode too.
+                    (
+                        fmi2GetDerivatives(c, buffer.as_mut_ptr(), *n),
+                        *n == N_STATES && in_any(&[Initialization, Event, ContinuousTime, Terminated]),
+                    )
                 }
                 Call::GetStates(n) => (
                     fmi2GetContinuousStates(c, buffer.as_mut_ptr(), *n),
@@ -382,7 +388,7 @@ fn run(config: &Config, calls: &[Call]) {
                 ),
                 Call::GetNominals(n) => (
                     fmi2GetNominalsOfContinuousStates(c, buffer.as_mut_ptr(), *n),
-                    *n == N_STATES && in_any(&[Instantiated, Event, ContinuousTime, Terminated]),
+                    *n == N_STATES && in_any(&[Instantiated, Initialization, Event, ContinuousTime, Terminated]),
                 ),
                 Call::GetEventIndicators(n) => (
                     fmi2GetEventIndicators(c, buffer.as_mut_ptr(), *n),

@@ -264,7 +264,9 @@ fn table() -> Vec<Row> {
             },
             applies: any,
         },
-        Row { name: "fmi2SetTime", legal_in: &[Event, ContinuousTime], call: |f| f.set_time(0.0), applies: any },
+        // FMI 2.0.5 §3.2.3: in Event Mode only for a pure discrete-time FMU
+        // (condition 8); these FMUs have continuous states.
+        Row { name: "fmi2SetTime", legal_in: &[ContinuousTime], call: |f| f.set_time(0.0), applies: any },
         Row {
             name: "fmi2SetContinuousStates",
             legal_in: &[ContinuousTime],
@@ -273,7 +275,8 @@ fn table() -> Vec<Row> {
         },
         Row {
             name: "fmi2GetDerivatives",
-            legal_in: &[Event, ContinuousTime, Terminated],
+            // FMI 2.0.5 §3.2.3: Initialization Mode too.
+            legal_in: &[Initialization, Event, ContinuousTime, Terminated],
             call: |f| unsafe { fmi2GetDerivatives(f.c, [0.0; N_STATES].as_mut_ptr(), N_STATES) },
             applies: any,
         },
@@ -291,7 +294,8 @@ fn table() -> Vec<Row> {
         },
         Row {
             name: "fmi2GetNominalsOfContinuousStates",
-            legal_in: &[Instantiated, Event, ContinuousTime, Terminated],
+            // FMI 2.0.5 §3.2.3: every state after instantiation.
+            legal_in: &[Instantiated, Initialization, Event, ContinuousTime, Terminated],
             call: |f| unsafe { fmi2GetNominalsOfContinuousStates(f.c, [0.0; N_STATES].as_mut_ptr(), N_STATES) },
             applies: any,
         },
@@ -944,8 +948,13 @@ fn time_may_go_back_within_an_interval_and_pass_an_event() {
     fmu.event_mode();
     assert_eq!(fmu.event(), Some(0.05), "the events at 0.01 … 0.04 s handled");
     let saved = get_state(&fmu);
-    // Far too many overdue events are refused, and nothing changes.
+    // Far too many overdue events are refused, and nothing changes. (FMI
+    // 2.0.5 §3.2.3 lets fmi2SetTime go to a later instant in Event Mode only
+    // for a pure discrete-time FMU: the time moves in Continuous-Time Mode.)
+    fmu.continuous_time();
     assert_eq!(fmu.set_time(1e300), Status::Ok);
+    fmu.event_mode();
+    let before = fmu.snapshot();
     let mut info = EventInfo {
         new_discrete_states_needed: 0,
         terminate_simulation: 0,
@@ -955,8 +964,10 @@ fn time_may_go_back_within_an_interval_and_pass_an_event() {
         next_event_time: 0.0,
     };
     fmu.refused(unsafe { fmi2NewDiscreteStates(fmu.c, &mut info) }, "overdue");
-    assert_eq!(fmu.set_time(0.045), Status::Ok);
-    assert_eq!(fmu.event(), Some(0.05), "nothing was handled by the refused call");
+    assert_eq!(fmu.snapshot(), before, "nothing was handled by the refused call");
+    fmu.refused(fmu.set_time(0.045), "event mode");
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, Status::Ok);
+    assert_eq!(fmu.event(), Some(0.05), "the state saved after the late event");
     fmu.continuous_time();
     fmu.refused(fmu.set_time(0.035), "precedes");
     assert_eq!(fmu.set_time(0.042), Status::Ok);

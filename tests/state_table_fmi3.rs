@@ -2,10 +2,12 @@
 //! call by call (issue 17): every one of the 75 `fmi3*` functions of
 //! `fmi3Functions.h`, on every FMU of the library, for each kind of instance it
 //! offers — Co-Simulation without event mode, Co-Simulation with
-//! `eventModeUsed` (and `earlyReturnAllowed`), Model Exchange where declared —
-//! in every state that kind reaches: Instantiated, Initialization Mode, Event
-//! Mode (Model Exchange; Co-Simulation with event mode), Continuous-Time Mode
-//! (Model Exchange), Step Mode (Co-Simulation), Terminated.
+//! `eventModeUsed` (and `earlyReturnAllowed`), Model Exchange where declared,
+//! Scheduled Execution (HelicopterControllerSE) — in every state that kind
+//! reaches: Instantiated, Initialization Mode, Event Mode (Model Exchange;
+//! Co-Simulation with event mode), Continuous-Time Mode (Model Exchange), Step
+//! Mode (Co-Simulation), Clock Activation Mode (Scheduled Execution, §5.2.1),
+//! Terminated.
 //!
 //! The expected table is [`standard`], from FMI 3.0 §2.3 (the common states:
 //! super state "FMU State Setable", Instantiated, Initialization Mode, super
@@ -43,16 +45,15 @@ use fmi3::api::*;
 
 use fmi3::{boolean_starts, integer_starts, pick, real_starts, Family, Fmi3, Kind};
 use heli_fmu::description::{Causality, Description};
-use heli_fmu::models;
 use std::ffi::{CStr, CString};
 use std::ptr::{null, null_mut};
 
 // ------------------------------------------------------------------ the standard's table
 
 /// The FMI 3.0 states these FMUs reach (Configuration, Reconfiguration,
-/// Intermediate Update, Clock Activation and Step Discarded Mode need
-/// structural parameters, intermediate update, Scheduled Execution or a
-/// discarded step, none of which they have).
+/// Intermediate Update, Clock Update and Step Discarded Mode need structural
+/// parameters, intermediate update, output clocks or a discarded step, none
+/// of which they have).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum S {
     Instantiated,
@@ -60,6 +61,7 @@ enum S {
     EventMode,
     ContinuousTimeMode,
     StepMode,
+    ClockActivationMode,
     Terminated,
 }
 
@@ -69,6 +71,7 @@ fn states(kind: Kind) -> &'static [S] {
         Kind::CoSimulation => &[Instantiated, InitializationMode, StepMode, Terminated],
         Kind::CoSimulationWithEvents => &[Instantiated, InitializationMode, EventMode, StepMode, Terminated],
         Kind::ModelExchange => &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated],
+        Kind::ScheduledExecution => &[Instantiated, InitializationMode, ClockActivationMode, Terminated],
     }
 }
 
@@ -215,7 +218,9 @@ fn is_set(f: F) -> bool {
 /// structural parameters, `hasEventMode = true`, no `<ScheduledExecution>`, no
 /// `maxOutputDerivativeOrder`, no `providesEvaluateDiscreteStates`, no event
 /// indicators, `canGetAndSetFMUState` and `canSerializeFMUState` = true;
-/// clocks only where `<ScheduledExecution>` is declared, for it alone.
+/// clocks only where `<ScheduledExecution>` is declared, for it alone: one
+/// time-based input clock of constant interval, no shift, no
+/// `supportsFraction`, no output clocks (so no Clock Update Mode).
 fn standard(f: F, kind: Kind, s: S) -> Expect {
     use Expect::*;
     use F::*;
@@ -223,6 +228,7 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
     let legal = |states: &[S]| if states.contains(&s) { Ok } else { Error };
     let me = kind == Kind::ModelExchange;
     let events = kind == Kind::CoSimulationWithEvents;
+    let se = kind == Kind::ScheduledExecution;
     match f {
         GetVersion
         | InstantiateModelExchange
@@ -239,8 +245,9 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         EnterInitializationMode => legal(&[Instantiated]),
         // Initialization Mode: "Function fmi3ExitInitializationMode".
         ExitInitializationMode => legal(&[InitializationMode]),
-        // Super state Initialized (Event, Continuous-Time and Step Mode): fmi3Terminate.
-        Terminate => legal(&[EventMode, ContinuousTimeMode, StepMode]),
+        // Super state Initialized (Event, Continuous-Time, Step and Clock
+        // Activation Mode): fmi3Terminate.
+        Terminate => legal(&[EventMode, ContinuousTimeMode, StepMode, ClockActivationMode]),
         // §3.2 Continuous-Time Mode lists fmi3EnterEventMode (Model Exchange);
         // §4.2 Step Mode lists it for Co-Simulation, "must not be called, if
         // fmi3InstantiateCoSimulation signaled eventModeUsed = fmi3False".
@@ -250,28 +257,51 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         // fmi3Get{VariableType}: Initialization, Event, Continuous-Time, Step
         // Mode and Terminated list it; Instantiated does not (its table of
         // equations names "Get variable start values", but its allowed calls do not).
-        f if is_get(f) => legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, Terminated]),
+        // Clock Activation Mode (§5.2.1) lists fmi3Get{VariableTypeExclClock}.
+        f if is_get(f) => {
+            legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode, Terminated])
+        }
         // fmi3Set{VariableType}: Instantiated (initial = exact or approx: the
         // parameters), Initialization Mode (initial = exact, inputs), Event and
         // Step Mode (inputs, tunable parameters), Continuous-Time Mode
-        // (continuous inputs and states); not Terminated.
-        f if is_set(f) => legal(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode]),
-        // Clocks: only for clocks, and no Co-Simulation or Model Exchange
-        // instance of these FMUs has one (HelicopterController's clock serves
-        // Scheduled Execution only, which this table does not cover); an empty
-        // list is no clock either.
-        GetClock | SetClock | GetIntervalDecimal | GetIntervalFraction | GetShiftDecimal | GetShiftFraction
-        | SetIntervalDecimal | SetIntervalFraction | SetShiftDecimal | SetShiftFraction => Error,
+        // (continuous inputs and states), Clock Activation Mode (inputs,
+        // tunable parameters; §5.2.1); not Terminated.
+        f if is_set(f) => {
+            legal(&[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode])
+        }
+        // The constant clock of Scheduled Execution: §2.2.8's "Overview of
+        // Clock types" lists fmi3GetInterval and fmi3GetShift in
+        // Initialization Mode for it (whose list of §2.3.3 has them); Clock
+        // Activation Mode allows fmi3GetInterval* for tunable and changing
+        // clocks only (§5.2.1). No supportsFraction: no *Fraction.
+        GetIntervalDecimal | GetShiftDecimal if se => legal(&[InitializationMode]),
+        // No Co-Simulation or Model Exchange instance of these FMUs has a
+        // clock, and the calls name none (nValueReferences = 0): where the
+        // states list them they are empty and succeed — fmi3GetClock in Event
+        // Mode (§2.3.5), fmi3GetIntervalDecimal in Initialization and Event
+        // Mode (§2.3.3, §2.3.5), fmi3GetShiftDecimal in Initialization Mode
+        // (§2.3.3). fmi3SetClock acts on input clocks in Event Mode, which
+        // none has; no clock supports fractions or a settable interval or
+        // shift (fixed and tunable clocks): those are refused everywhere.
+        GetClock => legal(&[EventMode]),
+        GetIntervalDecimal => legal(&[InitializationMode, EventMode]),
+        GetShiftDecimal => legal(&[InitializationMode]),
+        SetClock | GetIntervalFraction | GetShiftFraction | SetIntervalDecimal | SetIntervalFraction
+        | SetShiftDecimal | SetShiftFraction => Error,
         // "must not be called if the FMU contains no structural parameter".
         EnterConfigurationMode | ExitConfigurationMode => Error,
-        // §3.2 Continuous-Time Mode and §4.2 Step Mode list them.
+        // §3.2 Continuous-Time Mode and §4.2 Step Mode list them (§5.2.1
+        // Clock Activation Mode does not).
         GetNumberOfVariableDependencies | GetVariableDependencies => legal(&[ContinuousTimeMode, StepMode]),
-        // Initialization, Event, Continuous-Time, Step Mode, Terminated ("No restrictions").
+        // Initialization, Event, Continuous-Time, Step Mode, Terminated ("No
+        // restrictions"); Clock Activation Mode (§5.2.1).
         GetDirectionalDerivative | GetAdjointDerivative => {
-            legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, Terminated])
+            legal(&[InitializationMode, EventMode, ContinuousTimeMode, StepMode, ClockActivationMode, Terminated])
         }
         // A capability: "The FMU signals the support of fmi3EvaluateDiscreteStates
-        // via the capability flag providesEvaluateDiscreteStates", not declared.
+        // via the capability flag providesEvaluateDiscreteStates", not declared,
+        // and then f_disc "cannot be called explicitly" (§2.2.8.3). Only Event
+        // Mode lists it (§2.3.5; see DIFFERENCES).
         EvaluateDiscreteStates => Error,
         // Event Mode (Model Exchange, and Co-Simulation with event mode).
         UpdateDiscreteStates if me || events => legal(&[EventMode]),
@@ -306,11 +336,12 @@ fn standard(f: F, kind: Kind, s: S) -> Expect {
         // Co-Simulation only.
         EnterStepMode if events => legal(&[EventMode]),
         EnterStepMode => Error,
-        DoStep if !me => legal(&[StepMode]),
+        DoStep if kind.is_co_simulation() => legal(&[StepMode]),
         DoStep => Error,
         // Step Mode and Terminated, only up to maxOutputDerivativeOrder (not declared: 0).
         GetOutputDerivatives => Error,
-        // Scheduled Execution only (§5).
+        // Scheduled Execution only (§5.2.1: Clock Activation Mode).
+        ActivateModelPartition if se => legal(&[ClockActivationMode]),
         ActivateModelPartition => Error,
         _ => unreachable!("{f:?}"),
     }
@@ -323,22 +354,9 @@ type Difference = (F, Option<bool>, S, Expect, &'static str);
 
 const DIFFERENCES: &[Difference] = &[
     // More lenient.
-    (F::EnterEventMode, Some(true), S::EventMode, Expect::Ok,
-        "ME: Event Mode does not list fmi3EnterEventMode; the FMU accepts it (stays in Event Mode), as FMI 2.0's table did"),
-    (F::SetTime, Some(true), S::EventMode, Expect::Ok,
-        "ME: Event Mode does not list fmi3SetTime (only Continuous-Time Mode does); the FMU accepts it, as FMI 2.0's table did"),
-    (F::EvaluateDiscreteStates, None, S::InitializationMode, Expect::Ok,
-        "providesEvaluateDiscreteStates is not declared, yet the call returns fmi3OK (nothing to evaluate)"),
-    (F::EvaluateDiscreteStates, None, S::EventMode, Expect::Ok, "as above"),
-    (F::EvaluateDiscreteStates, None, S::ContinuousTimeMode, Expect::Ok, "as above"),
-    (F::EvaluateDiscreteStates, None, S::StepMode, Expect::Ok, "as above"),
-    (F::GetNumberOfContinuousStates, Some(true), S::InitializationMode, Expect::Ok,
-        "ME: only Instantiated and Event Mode list it; the FMU answers in every state (a constant)"),
-    (F::GetNumberOfContinuousStates, Some(true), S::ContinuousTimeMode, Expect::Ok, "as above"),
-    (F::GetNumberOfContinuousStates, Some(true), S::Terminated, Expect::Ok, "as above"),
-    (F::GetNumberOfEventIndicators, Some(true), S::InitializationMode, Expect::Ok, "as above"),
-    (F::GetNumberOfEventIndicators, Some(true), S::ContinuousTimeMode, Expect::Ok, "as above"),
-    (F::GetNumberOfEventIndicators, Some(true), S::Terminated, Expect::Ok, "as above"),
+    (F::EvaluateDiscreteStates, None, S::EventMode, Expect::Ok,
+        "§2.3.5 Event Mode lists it and says that without providesEvaluateDiscreteStates the \
+         \"function is ignored\": the FMU accepts and ignores it there; every other state refuses it"),
     (F::GetNumberOfVariableDependencies, None, S::InitializationMode, Expect::Ok,
         "§3.2/§4.2 list the dependency functions in Continuous-Time and Step Mode; the FMU answers wherever fmi3Get* is legal"),
     (F::GetNumberOfVariableDependencies, None, S::EventMode, Expect::Ok, "as above"),
@@ -348,8 +366,28 @@ const DIFFERENCES: &[Difference] = &[
     (F::GetVariableDependencies, None, S::Terminated, Expect::Ok, "as above"),
 ];
 
+/// The cells of Scheduled Execution where the FMU answers otherwise (the
+/// second field is unused: these are for Scheduled Execution instances only).
+const SE_DIFFERENCES: &[Difference] = &[
+    (
+        F::GetNumberOfVariableDependencies,
+        None,
+        S::InitializationMode,
+        Expect::Ok,
+        "SE: no state of §5.2 lists the dependency functions; the FMU answers wherever fmi3Get* is legal",
+    ),
+    (F::GetNumberOfVariableDependencies, None, S::ClockActivationMode, Expect::Ok, "as above"),
+    (F::GetNumberOfVariableDependencies, None, S::Terminated, Expect::Ok, "as above"),
+    (F::GetVariableDependencies, None, S::InitializationMode, Expect::Ok, "as above"),
+    (F::GetVariableDependencies, None, S::ClockActivationMode, Expect::Ok, "as above"),
+    (F::GetVariableDependencies, None, S::Terminated, Expect::Ok, "as above"),
+];
+
 /// The FMU's documented answer where it differs from the standard.
 fn difference(f: F, kind: Kind, s: S) -> Option<&'static Difference> {
+    if kind == Kind::ScheduledExecution {
+        return SE_DIFFERENCES.iter().find(|d| d.0 == f && d.2 == s);
+    }
     let me = kind == Kind::ModelExchange;
     DIFFERENCES.iter().find(|d| d.0 == f && d.1.is_none_or(|m| m == me) && d.2 == s)
 }
@@ -370,6 +408,7 @@ fn after(f: F, kind: Kind, s: S) -> S {
     match f {
         F::EnterInitializationMode => S::InitializationMode,
         F::ExitInitializationMode if kind == Kind::CoSimulation => S::StepMode,
+        F::ExitInitializationMode if kind == Kind::ScheduledExecution => S::ClockActivationMode,
         F::ExitInitializationMode => S::EventMode,
         F::EnterEventMode => S::EventMode,
         F::Terminate => S::Terminated,
@@ -416,6 +455,12 @@ fn reach(d: &'static Description, kind: Kind, s: S) -> Fmi3 {
                 assert_eq!(unsafe { fmi3EnterEventMode(fmu.instance) }, Status::Ok, "{}", fmu.last_message());
             }
         }
+        Kind::ScheduledExecution => {
+            // The ticks at the start time and one interval later.
+            for t in [0.0, fmu.interval()] {
+                assert_eq!(fmu.activate(t), Status::Ok, "{}: {}", fmu.id(), fmu.last_message());
+            }
+        }
     }
     if s == S::Terminated {
         assert_eq!(unsafe { fmi3Terminate(fmu.instance) }, Status::Ok);
@@ -446,6 +491,7 @@ fn observe(fmu: &Fmi3) -> S {
         "event mode" => S::EventMode,
         "continuous-time mode" => S::ContinuousTimeMode,
         "step mode" => S::StepMode,
+        "clock activation mode" => S::ClockActivationMode,
         "terminated" => S::Terminated,
         other => panic!("{}: no state named \"{other}\" ({message})", fmu.id()),
     };
@@ -500,16 +546,28 @@ fn ptr_mut<T>(v: &mut [T]) -> *mut T {
     }
 }
 
-/// The (unknown, known) pair of a derivative call: ME `der(x1)` by `x1`; CS an output by an input.
-fn derivative_pair(fmu: &Fmi3) -> (Vec<u32>, Vec<u32>) {
+/// The (unknown, known) pair of a derivative call legal in `s`: ME `der(x1)`
+/// by `x1` (Initialization Mode: by an input, §2.4.8: `x1` is an initial
+/// unknown there, not a known); CS an output by an input.
+fn derivative_pair(fmu: &Fmi3, s: S) -> (Vec<u32>, Vec<u32>) {
     let d = fmu.d;
+    let input = pick(d, Causality::Input, Family::Float64, false).filter(|v| v.n() == 1);
     if fmu.kind == Kind::ModelExchange {
         let state = d.variables.continuous_states()[0].value_reference;
         let der = d.variables.all().iter().find(|v| v.derivative_of == Some(state)).unwrap().value_reference;
-        return (vec![der], vec![state]);
+        let known = if s == S::InitializationMode { input.expect("an input").vr } else { state };
+        return (vec![der], vec![known]);
     }
-    let output = pick(d, Causality::Output, Family::Float64, false).filter(|v| v.n() == 1);
-    let input = pick(d, Causality::Input, Family::Float64, false).filter(|v| v.n() == 1);
+    if fmu.kind == Kind::ScheduledExecution && s == S::InitializationMode {
+        // No scalar floating-point initial unknown there (the clocked outputs
+        // are none, §2.4.8; Kd is an array): an empty call.
+        return (vec![], vec![]);
+    }
+    // An output that is an initial unknown (the state outputs' start values are exact, issue 24).
+    let output = fmi3::vars(d, Causality::Output, Family::Float64).into_iter().find(|v| {
+        v.n() == 1
+            && d.variables.by_value_reference(v.vr).unwrap().initial != Some(heli_fmu::description::Initial::Exact)
+    });
     match (output, input) {
         (Some(o), Some(i)) => (vec![o.vr], vec![i.vr]),
         _ => (vec![], vec![]),
@@ -522,6 +580,7 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
     let d = fmu.d;
     let i = fmu.instance;
     let nx = d.variables.n_continuous_states();
+    let clock = d.fmi3.clock.as_ref().map(|c| c.value_reference);
     let name = CString::new("another").unwrap();
     let token = CString::new(d.fmi3.instantiation_token).unwrap();
     let status = unsafe {
@@ -566,7 +625,7 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
                 };
                 let offered = match f {
                     InstantiateModelExchange => d.info().model_exchange,
-                    InstantiateCoSimulation => true,
+                    InstantiateCoSimulation => d.info().co_simulation,
                     _ => d.fmi3.xml.contains("<ScheduledExecution"),
                 };
                 assert_eq!(!other.is_null(), offered, "{}: {f:?}", fmu.id());
@@ -654,11 +713,39 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
             SetUInt64 => fmi3SetUInt64(i, null(), 0, null(), 0),
             SetString => fmi3SetString(i, null(), 0, null(), 0),
             SetBinary => fmi3SetBinary(i, null(), 0, null(), null(), 0),
-            GetClock => fmi3GetClock(i, null(), 0, null_mut()),
-            SetClock => fmi3SetClock(i, null(), 0, null()),
-            GetIntervalDecimal => fmi3GetIntervalDecimal(i, null(), 0, null_mut(), null_mut()),
+            // The FMU's clock where it has one (so that a refusal is not for a wrong reference).
+            GetClock => match clock {
+                Some(vr) => fmi3GetClock(i, &vr, 1, &mut 9),
+                None => fmi3GetClock(i, null(), 0, null_mut()),
+            },
+            SetClock => match clock {
+                Some(vr) => fmi3SetClock(i, &vr, 1, &1),
+                None => fmi3SetClock(i, null(), 0, null()),
+            },
+            GetIntervalDecimal => match clock {
+                Some(vr) => {
+                    let (mut interval, mut qualifier) = (f64::NAN, 9);
+                    let status = fmi3GetIntervalDecimal(i, &vr, 1, &mut interval, &mut qualifier);
+                    if status == Status::Ok {
+                        // The declared intervalDecimal; the first report is fmi3IntervalChanged (2).
+                        assert_eq!((interval, qualifier), (d.fmi3.clock.as_ref().unwrap().interval, 2), "{}", fmu.id());
+                    }
+                    status
+                }
+                None => fmi3GetIntervalDecimal(i, null(), 0, null_mut(), null_mut()),
+            },
             GetIntervalFraction => fmi3GetIntervalFraction(i, null(), 0, null_mut(), null_mut(), null_mut()),
-            GetShiftDecimal => fmi3GetShiftDecimal(i, null(), 0, null_mut()),
+            GetShiftDecimal => match clock {
+                Some(vr) => {
+                    let mut shift = f64::NAN;
+                    let status = fmi3GetShiftDecimal(i, &vr, 1, &mut shift);
+                    if status == Status::Ok {
+                        assert_eq!(shift, 0.0, "{}: no shift declared", fmu.id());
+                    }
+                    status
+                }
+                None => fmi3GetShiftDecimal(i, null(), 0, null_mut()),
+            },
             GetShiftFraction => fmi3GetShiftFraction(i, null(), 0, null_mut(), null_mut()),
             SetIntervalDecimal => fmi3SetIntervalDecimal(i, null(), 0, null()),
             SetIntervalFraction => fmi3SetIntervalFraction(i, null(), 0, null(), null()),
@@ -716,7 +803,7 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
                 status
             }
             GetDirectionalDerivative | GetAdjointDerivative => {
-                let (unknowns, knowns) = derivative_pair(fmu);
+                let (unknowns, knowns) = derivative_pair(fmu, s);
                 let seed = vec![1.0; if f == GetDirectionalDerivative { knowns.len() } else { unknowns.len() }];
                 let mut out = vec![0.0; if f == GetDirectionalDerivative { unknowns.len() } else { knowns.len() }];
                 let call =
@@ -789,7 +876,12 @@ fn call(fmu: &mut Fmi3, f: F, s: S) -> Option<Status> {
                 }
                 status
             }
-            ActivateModelPartition => fmi3ActivateModelPartition(i, 0, 0.0),
+            // The next tick where the FMU has a clock (reach() activated the
+            // start time and one interval later in Clock Activation Mode).
+            ActivateModelPartition => match clock {
+                Some(vr) => fmi3ActivateModelPartition(i, vr, fmu.time + fmu.interval()),
+                None => fmi3ActivateModelPartition(i, 0, 0.0),
+            },
         }
     };
     Some(status)
@@ -847,7 +939,7 @@ fn no_mismatches() {
 }
 
 fn every_fmu() -> impl Iterator<Item = &'static Description> {
-    models::ALL.into_iter().map(|m| m.description())
+    fmi3::every_fmu()
 }
 
 /// Every function, each on a fresh instance prepared by `prepare` (in `s`).
@@ -914,10 +1006,11 @@ fn the_fmi3_capability_flags_are_as_the_table_assumes() {
     for d in every_fmu() {
         let xml = d.fmi3.xml;
         let id = d.model_identifier();
-        for element in ["<CoSimulation", "<ModelExchange"] {
+        for element in ["<CoSimulation", "<ModelExchange", "<ScheduledExecution"] {
             let Some(tag) = xml.split(element).nth(1) else {
-                assert_eq!(element, "<ModelExchange", "{id}: no <CoSimulation>");
-                assert!(!d.info().model_exchange, "{id}");
+                assert!(element != "<CoSimulation" || !d.info().co_simulation, "{id}: no <CoSimulation>");
+                assert!(element != "<ModelExchange" || !d.info().model_exchange, "{id}");
+                assert!(element != "<ScheduledExecution" || d.fmi3.clock.is_none(), "{id}");
                 continue;
             };
             let tag = &tag[..tag.find('>').unwrap()];
@@ -939,6 +1032,10 @@ fn the_fmi3_capability_flags_are_as_the_table_assumes() {
 /// The list of differences names real cells (a typo would silently widen nothing).
 #[test]
 fn every_documented_difference_is_a_reachable_cell() {
+    for &(f, _, s, answer, why) in SE_DIFFERENCES {
+        assert!(states(Kind::ScheduledExecution).contains(&s), "{f:?} in {s:?}: not a state of Scheduled Execution");
+        assert_ne!(standard(f, Kind::ScheduledExecution, s), answer, "{f:?} in {s:?}: {why}: no difference");
+    }
     for &(f, me, s, answer, why) in DIFFERENCES {
         let kinds: Vec<Kind> = [Kind::CoSimulation, Kind::CoSimulationWithEvents, Kind::ModelExchange]
             .into_iter()

@@ -1,34 +1,34 @@
-//! The FMI 3.0 input clock of `HelicopterController.fmu`'s Scheduled
-//! Execution: its sample, a time-based clock ticking every `sample_period`
-//! seconds (its start value) from the start time (FMI 3.0 §2.4.7.5.3
-//! `<Clock>`, `intervalVariability = "constant"`). The clock exists in FMI
-//! 3.0 only: the FMI 2.0 table stays as it is, and the clock takes the first
-//! value reference after it.
+//! The FMI 3.0 input clock of `HelicopterControllerSE.fmu`: its sample, a
+//! time-based periodic clock ticking every `interval` seconds from the start
+//! time (FMI 3.0.2 §2.4.7.5 `<Clock>`, `intervalVariability = "constant"`:
+//! the interval is the FMU's, declared as `intervalDecimal`; no shift), and
+//! the partition's variables clocked by it (`clocks`, §2.4.7.4).
 
 use crate::description::vocabulary::{Binding, Table};
-use fmukit::{Causality, ClockAttributes, IntervalVariability, Start};
+use fmukit::{Causality, ClockAttributes, IntervalVariability};
 
-/// The controller's sample period's start value, which the clock's interval is.
-pub fn interval(t: &Table) -> f64 {
-    let period = t.variables().iter().find(|v| v.binding == Binding::SamplePeriod);
-    match period.and_then(|v| v.start) {
-        Some(Start::Real(interval)) => interval,
-        _ => 0.01,
-    }
-}
-
-/// Appends the clock `sample` (after every other variable).
-pub fn sample_clock(t: &mut Table) {
-    let interval = interval(t);
+/// Appends the clock `sample` of constant `interval` (s) after every other
+/// variable, and makes each variable bound to one of `clocked` a clocked
+/// variable of it.
+pub fn sample_clock(t: &mut Table, interval: f64, clocked: &[Binding]) {
     let attributes = ClockAttributes {
         interval_variability: IntervalVariability::Constant,
         interval: Some(interval),
         shift: None,
-        priority: None,
+        // Mandatory for input clocks in Scheduled Execution (§2.4.4, the
+        // ClockType attributes); the only clock, so 0.
+        priority: Some(0),
         can_be_deactivated: false,
     };
-    t.clock("sample", Causality::Input, attributes, Binding::SampleClock).with_description(format!(
-        "The controller's sample in Scheduled Execution: fmi3ActivateModelPartition at each tick runs one \
-         sample (ticks every {interval} s from startTime; sample_period must stay {interval} s)"
+    let clock = t.clock("sample", Causality::Input, attributes, Binding::SampleClock).with_description(format!(
+        "The controller's sample: fmi3ActivateModelPartition at each tick t_k = startTime + k*{interval} s, t_0 \
+         included, computes the command from the clocked inputs set for that tick and outputs the command of the \
+         previous tick (one sample of computation delay)"
     ));
+    let vr = clock.value_reference;
+    for &binding in clocked {
+        if let Some(v) = t.by_binding_mut(binding) {
+            v.with_clocks(&[vr]);
+        }
+    }
 }

@@ -52,7 +52,6 @@ fn build(t: &mut Table) {
     parts::references(t);
     parts::control_outputs(t, "the controller's command in flight");
     parts::digital_gain(t, "");
-    crate::description::clock::sample_clock(t);
 }
 
 fn structure(table: &[Variable], v: &Variable) -> Structure {

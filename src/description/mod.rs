@@ -10,6 +10,7 @@
 
 pub mod clock;
 pub mod controller;
+pub mod controller_se;
 pub mod helicopter;
 pub mod pages;
 pub mod parts;
@@ -55,9 +56,11 @@ pub const fn product_info(
 /// of fmukit's [`fmukit::Description`] with this product's names).
 pub struct Description {
     pub variables: &'static Variables,
-    /// The `guid` of its FMI 2.0 `modelDescription.xml` (a hash of it).
+    /// The `guid` of its FMI 2.0 `modelDescription.xml` (a hash of it);
+    /// empty for an FMU of FMI 3.0 only.
     pub guid: &'static str,
-    /// The FMI 2.0 `modelDescription.xml`, as packed into the `.fmu`.
+    /// The FMI 2.0 `modelDescription.xml`, as packed into the `.fmu`; empty
+    /// for an FMU of FMI 3.0 only.
     pub xml: &'static str,
     /// The same FMU in FMI 3.0.
     pub fmi3: Fmi3Description,
@@ -72,30 +75,54 @@ pub struct Fmi3Description {
     /// The FMI 3.0 variables in ascending value reference.
     pub variables: &'static [Fmi3Variable],
     /// The input clock of Scheduled Execution, where the FMU offers it.
-    pub clock: Option<&'static Variable>,
+    pub clock: Option<Fmi3Clock>,
+}
+
+/// The input clock of Scheduled Execution (`clock.rs`), as the tests ask it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fmi3Clock {
+    pub name: &'static str,
+    pub value_reference: u32,
+    /// `intervalDecimal` (s): the constant interval between ticks.
+    pub interval: f64,
+    pub priority: Option<u32>,
+    pub description: &'static str,
+}
+
+impl Fmi3Clock {
+    fn of(v: &'static Variable) -> Option<Fmi3Clock> {
+        let attributes = v.clock?;
+        Some(Fmi3Clock {
+            name: &v.name,
+            value_reference: v.value_reference,
+            interval: attributes.interval?,
+            priority: attributes.priority,
+            description: &v.description,
+        })
+    }
 }
 
 /// What an FMU offers, as the tests and tools ask it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Offers {
     pub model_identifier: &'static str,
+    pub co_simulation: bool,
     pub model_exchange: bool,
     pub scheduled_execution: bool,
 }
 
 impl Description {
     fn of(inner: &'static fmukit::Description<Binding>) -> Description {
-        let fmi2 = inner.fmi2.as_ref().expect("this product's FMUs exist in FMI 2.0");
         let fmi3 = inner.fmi3.as_ref().expect("this product's FMUs exist in FMI 3.0");
         Description {
             variables: &inner.variables,
-            guid: &fmi2.guid,
-            xml: &fmi2.xml,
+            guid: inner.fmi2.as_ref().map_or("", |fmi2| fmi2.guid.as_str()),
+            xml: inner.fmi2.as_ref().map_or("", |fmi2| fmi2.xml.as_str()),
             fmi3: Fmi3Description {
                 xml: &fmi3.xml,
                 instantiation_token: &fmi3.instantiation_token,
                 variables: &inner.fmi3_variables,
-                clock: inner.variables.clocks().next(),
+                clock: inner.variables.clocks().next().and_then(Fmi3Clock::of),
             },
             inner,
         }
@@ -104,6 +131,7 @@ impl Description {
     pub fn info(&self) -> Offers {
         Offers {
             model_identifier: self.model_identifier(),
+            co_simulation: self.inner.interfaces.co_simulation.is_some(),
             model_exchange: self.inner.interfaces.model_exchange,
             scheduled_execution: self.inner.interfaces.scheduled_execution,
         }
@@ -111,6 +139,11 @@ impl Description {
 
     pub fn model_identifier(&self) -> &'static str {
         self.inner.model_identifier()
+    }
+
+    /// Whether the FMU exists in FMI 2.0 (every FMU exists in FMI 3.0).
+    pub fn has_fmi2(&self) -> bool {
+        self.inner.fmi2.is_some()
     }
 
     /// The FMI 3.0 variable (scalar or whole array) whose `valueReference` is `vr`.
@@ -158,4 +191,11 @@ description!(
     turbulence,
     crate::models::TurbulenceFmu,
     3
+);
+description!(
+    /// `HelicopterControllerSE.fmu` (FMI 3.0 only): the digital controller as a
+    /// Scheduled Execution partition.
+    controller_se,
+    crate::models::HelicopterControllerSE,
+    4
 );

@@ -58,7 +58,9 @@ controls <code>delta_*</code>.</li>
 aerodynamic term; the controller does not see them.</li>
 <li>Measurement noise is off by default; set <code>noise_std[i]</code> (and <code>noise_seed</code>,
 <code>noise_period</code>) to add it to the states the controller sees.</li>
-<li>Linear perturbation model: states are deviations from the trim of the chosen flight condition.</li>
+<li>Linear perturbation model: states are deviations from the trim of the chosen flight condition.
+The start values of the 13 state outputs (initial = exact, 0: trim) are the initial states: set
+them before initialization ends to start off trim.</li>
 <li>Units are the paper's: ft/s for velocities, rad for angles (shown in deg), rad/s for rates.</li>
 </ul>
 
@@ -111,7 +113,9 @@ and the gusts <code>u_gust v_gust w_gust</code> (ft/s, body axes). They are held
 and the plant is stepped by its exact zero-order-hold discretisation: exact for
 piecewise-constant inputs at any step size.</li>
 <li>Outputs: the 13 states (deviations from trim; ft/s, rad/s, rad, shown in deg). No direct
-feedthrough. The open loop is unstable (Table 2): close the loop from the start.</li>
+feedthrough. Their start values (initial = exact, 0: trim) are the initial states: set them
+before initialization ends to start off trim. The open loop is unstable (Table 2): close the loop
+from the start.</li>
 <li>FMU states (get, set, serialize) restore bit for bit; every misuse returns fmi2Error with a
 message and changes nothing.</li>
 </ul>
@@ -144,6 +148,34 @@ The repository's <code>docs/CONTROLLER.md</code> describes the law, the weights 
 </ul>
 "#;
 
+/// `HelicopterControllerSE.fmu`'s page (FMI 3.0 only).
+pub const CONTROLLER_SE: &str = r#"<p>The digital LQR flight controller of <code>HelicopterController.fmu</code>
+as one model partition for FMI 3.0 Scheduled Execution: its 100 Hz sample is the time-based input
+clock <code>sample</code> (intervalVariability constant, intervalDecimal 0.01 s), the measured
+states <code>u</code> &hellip; <code>d</code> and the commands <code>u_ref</code> &hellip;
+<code>theta_ref</code> are its clocked inputs, <code>delta_*</code> and
+<code>saturated_channels</code> its clocked outputs.</p>
+<h2>Usage</h2>
+<ul>
+<li>At each tick <code>t_k = startTime + k 0.01 s</code>, <code>t_0</code> included: set the
+inputs for <code>t_k</code>, call <code>fmi3ActivateModelPartition(sample, t_k)</code>, read the
+outputs. The activation samples the inputs (plus the noise of <code>noise_std</code>), computes
+the command <code>c_k</code> and outputs <code>c_(k-1)</code>, the command of the previous tick
+(one sample of computation delay; 0 after the first activation). The outputs depend on no input
+of the same tick.</li>
+<li>One activation per tick, in order: a repeated, earlier, skipping or off-grid activation is
+refused with a message and changes nothing. <code>fmi3GetIntervalDecimal</code> and
+<code>fmi3GetShiftDecimal</code> answer in Initialization Mode (0.01 s, no shift).</li>
+<li>Parameters: the design (<code>flight_condition</code>, <code>model_variant</code>,
+<code>weights</code>, <code>Q</code>, <code>R</code>, <code>x_max</code>, <code>delta_max</code>,
+the design scales), <code>tracking</code>, <code>actuator_limits</code>, the noise. The sample
+period is the clock's.</li>
+<li>The repository's <code>docs/FMI3.md</code> draws one tick and says why this is an FMU of its
+own (FMI 3.0.2 §2.3.1: an FMU with clocks needs <code>eventModeUsed</code> in
+Co-Simulation).</li>
+</ul>
+"#;
+
 /// `Turbulence.fmu`'s page.
 pub const TURBULENCE: &str = r#"<p>Dryden turbulence after MIL-F-8785C / MIL-HDBK-1797, low-altitude
 model: gust velocities <code>u_gust v_gust w_gust</code> (ft/s, body axes) for a vehicle flying
@@ -166,15 +198,30 @@ outside Taylor's frozen-turbulence hypothesis).</li>
 
 /// What every FMI 3.0 page adds: the note before the introduction, the
 /// section on arrays after it (fmukit-build splits at the first `<h2>`).
-pub const FMI3: &str = concat!(
-    r#"<p>This is the FMI 3.0 edition of the FMU: the same model, the same
+pub const FMI3: &str = concat!(fmi3_edition_note!(), fmi3_arrays!());
+
+/// The FMI 3.0 page of an FMU of FMI 3.0 only: the section on arrays, but no
+/// note comparing it with an FMI 2.0 edition it does not have.
+pub const FMI3_ONLY: &str = fmi3_arrays!();
+
+/// The FMI 3.0 page's note: the introduction names the FMI 2.0 functions.
+macro_rules! fmi3_edition_note {
+    () => {
+        r#"<p>This is the FMI 3.0 edition of the FMU: the same model, the same
 shared library and the same results as the FMI 2.0 edition. The notes below name the FMI 2.0
 functions; in FMI 3.0 the same behaviour is reached through their FMI 3.0 counterparts
 (<code>fmi3GetFMUState</code>, <code>fmi3SerializeFMUState</code>,
 <code>fmi3GetDirectionalDerivative</code>, <code>fmi3UpdateDiscreteStates</code>, &hellip;), and
 status <code>fmi2Error</code> is <code>fmi3Error</code>.</p>
-"#,
-    r#"<h2>Array variables</h2>
+"#
+    };
+}
+use fmi3_edition_note;
+
+/// The FMI 3.0 page's section on arrays.
+macro_rules! fmi3_arrays {
+    () => {
+        r#"<h2>Array variables</h2>
 <p>Where the FMI 2.0 edition has one scalar per element (<code>Q[1]</code> &hellip;
 <code>Q[13]</code>, <code>K[1,1]</code> &hellip; <code>K[4,13]</code>), the FMI 3.0 edition has
 one array variable (<code>Q</code> with <code>&lt;Dimension start="13"/&gt;</code>, <code>K</code>
@@ -185,4 +232,6 @@ array has one unit: the weights and gains, whose unit varies with the state they
 none (their description gives the unit of each element). A dependency on an array in
 <code>ModelStructure</code> is a dependency on all its elements.</p>
 "#
-);
+    };
+}
+use fmi3_arrays;

@@ -164,10 +164,12 @@ pub const AUTHORSHIP: fmukit::Authorship = fmukit::Authorship {
     generation_tool: Some("heli-fmu build.rs"),
 };
 
-/// The serialized FMU states of this product: `HELIFMU\0`, layout version 3
-/// (docs/SAVED_STATE.md; version 3: fmukit's instance data carries the time).
+/// The serialized FMU states of this product: `HELIFMU\0`, layout version 4
+/// (docs/SAVED_STATE.md; 3: the payload carries the initial states, issue 24;
+/// 4: fmukit's instance data, which carries the time and, in Scheduled
+/// Execution, the last activation of each clock, issue 23).
 pub const STATE_MAGIC: [u8; 8] = *b"HELIFMU\0";
-pub const STATE_VERSION: u32 = 3;
+pub const STATE_VERSION: u32 = 4;
 
 /// The unit of a gain from a signal in `unit` to a control in rad: rad/`unit`.
 pub fn gain_unit(unit: &str) -> &'static str {

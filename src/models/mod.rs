@@ -9,6 +9,7 @@
 //! which implements fmukit's traits.
 
 pub mod controller;
+pub mod controller_se;
 pub mod helicopter;
 pub mod plant;
 pub mod simulated;
@@ -18,6 +19,7 @@ pub mod turbulence;
 use crate::description::{self, Description};
 
 pub use controller::HelicopterController;
+pub use controller_se::HelicopterControllerSE;
 pub use helicopter::Helicopter;
 pub use plant::HelicopterPlant;
 pub use turbulence::TurbulenceModel;
@@ -33,7 +35,10 @@ pub const HELICOPTER: fmukit::Fmu =
 pub const PLANT: fmukit::Fmu =
     fmukit::fmu::<HelicopterPlant>().co_simulation().model_exchange().derivatives().fmu_states().build();
 pub const CONTROLLER: fmukit::Fmu =
-    fmukit::fmu::<HelicopterController>().co_simulation().scheduled_execution().derivatives().fmu_states().build();
+    fmukit::fmu::<HelicopterController>().co_simulation().derivatives().fmu_states().build();
+/// FMI 3.0 only: Scheduled Execution is its one interface (`description::controller_se`).
+pub const CONTROLLER_SE: fmukit::Fmu =
+    fmukit::fmu::<HelicopterControllerSE>().scheduled_execution().derivatives().fmu_states().only_fmi3().build();
 pub const TURBULENCE: fmukit::Fmu = fmukit::fmu::<TurbulenceFmu>().co_simulation().derivatives().fmu_states().build();
 
 /// One FMU of the library, as the tests and tools list them.
@@ -48,13 +53,24 @@ impl Entry {
     }
 }
 
-/// Every FMU, in packaging order.
+/// The FMUs of both editions, FMI 2.0 and FMI 3.0, in packaging order.
 pub static ALL: [Entry; 4] = [
     Entry { description: description::helicopter },
     Entry { description: description::plant },
     Entry { description: description::controller },
     Entry { description: description::turbulence },
 ];
+
+/// The FMUs of FMI 3.0 only: the controller as a Scheduled Execution partition.
+pub static FMI3_ONLY: [Entry; 1] = [Entry { description: description::controller_se }];
+
+/// Every FMU, in packaging order ([`ALL`], then [`FMI3_ONLY`]), as `lib.rs` exports them.
+pub static EVERY: [Entry; 5] = [ALL[0], ALL[1], ALL[2], ALL[3], FMI3_ONLY[0]];
+
+/// Every FMU of FMI 3.0 ([`EVERY`]), for the FMI 3.0 tests.
+pub fn fmi3() -> impl Iterator<Item = Entry> {
+    EVERY.into_iter()
+}
 
 /// The FMU whose FMI 2.0 GUID is `guid`.
 pub fn by_guid(guid: &str) -> Option<Entry> {
@@ -63,5 +79,5 @@ pub fn by_guid(guid: &str) -> Option<Entry> {
 
 /// The FMU called `model_identifier`.
 pub fn by_identifier(model_identifier: &str) -> Option<Entry> {
-    ALL.into_iter().find(|entry| entry.description().model_identifier() == model_identifier)
+    EVERY.into_iter().find(|entry| entry.description().model_identifier() == model_identifier)
 }

@@ -153,6 +153,8 @@ impl<T: Simulated> StagedModel for SimulationModel<T> {
             }
             Binding::Scale(k) => config.plant_scales[k] = scale(value, variable)?,
             Binding::DesignScale(k) => config.design_scales[k] = scale(value, variable)?,
+            // The start value of a state output (initial = exact): the initial state.
+            Binding::State(k) => config.initial_state[k] = real(value, variable)?,
             _ => return store_digital_parameter(config, variable, value),
         }
         Ok(())
@@ -187,12 +189,20 @@ impl<T: Simulated> StagedModel for SimulationModel<T> {
             Binding::MeasuredState(k) => Value::Real(inputs.measured[k]),
             Binding::Scale(k) => Value::Real(c.plant_scales[k]),
             Binding::DesignScale(k) => Value::Real(c.design_scales[k]),
+            Binding::State(k) => Value::Real(c.initial_state[k]),
             _ => return load_digital_parameter(c, variable),
         })
     }
 
     fn start(config: &Config, inputs: &Inputs, start_time: f64) -> ModelResult<Self> {
-        let mut sim = Simulation::new(config.clone(), start_time).map_err(|e| e.to_string())?;
+        Self::start_after(None, config, inputs, start_time)
+    }
+
+    /// Reuses `previous`'s designs when its design plant, weights and
+    /// sampling are the same ([`Simulation::new_after`]).
+    fn start_after(previous: Option<&Self>, config: &Config, inputs: &Inputs, start_time: f64) -> ModelResult<Self> {
+        let previous = previous.map(|p| &p.sim);
+        let mut sim = Simulation::new_after(previous, config.clone(), start_time).map_err(|e| e.to_string())?;
         sim.set_inputs(*inputs).map_err(|e| e.to_string())?;
         Ok(SimulationModel::new(sim))
     }
@@ -310,7 +320,8 @@ impl<T: Simulated> StagedModel for SimulationModel<T> {
             config: config.clone(),
             dynamic: DynamicState {
                 time: start_time,
-                x: [0.0; 13],
+                // As a start would leave it (`Simulation::new`).
+                x: if config.plant_outside { [0.0; 13] } else { config.initial_state },
                 inputs: *inputs,
                 noise_rng: Pcg32 { state: 0, increment: 1 },
                 noise_sample_index: 0,
@@ -351,23 +362,6 @@ impl<T: Simulated> StagedModel for SimulationModel<T> {
 
     fn decode(r: &mut Reader<'_>) -> ModelResult<Snapshot> {
         snapshot::decode(r).map_err(|e| e.to_string())
-    }
-
-    fn check_scheduled(c: &Config) -> ModelResult {
-        let table = &description::controller().variables;
-        let Some(clock) = table.clocks().next() else {
-            return Err("this FMU offers no Scheduled Execution (no clock)".into());
-        };
-        let interval = clock.clock.and_then(|a| a.interval).unwrap_or(0.0);
-        if c.sample_period == interval {
-            return Ok(());
-        }
-        Err(format!(
-            "sample_period = {:?}, but the clock \"{}\" declares intervalDecimal = {interval} (intervalVariability = \
-             constant): in Scheduled Execution the sample period is the clock's",
-            Value::Real(c.sample_period),
-            clock.name
-        ))
     }
 
     // ------------------------------------------------------------ Model Exchange
@@ -425,6 +419,14 @@ impl<T: Simulated> StagedModel for SimulationModel<T> {
 
     fn check_savable(&self) -> ModelResult {
         self.sim.exchange_state_is_savable().map_err(|e| e.to_string())
+    }
+
+    fn sample_open(&self) -> bool {
+        self.sim.digital().is_some_and(|d| d.state().at_sample)
+    }
+
+    fn close_sample(&mut self) {
+        self.sim.close_sample();
     }
 
     /// The exact Jacobian of `x' = A x + B δ + E g` and of the outputs, with

@@ -60,9 +60,6 @@ pub trait StagedModel: Sized + Clone + Send + 'static {
         Vec::new()
     }
     /// Checked when a Scheduled Execution instance leaves initialization.
-    fn check_scheduled(_parameters: &Self::Parameters) -> ModelResult {
-        Ok(())
-    }
 
     /// Passes new inputs to the running model; on error nothing changes.
     fn set_inputs(&mut self, inputs: &Self::Inputs) -> ModelResult;
@@ -120,6 +117,17 @@ pub trait StagedModel: Sized + Clone + Send + 'static {
     fn check_savable(&self) -> ModelResult {
         Ok(())
     }
+
+    // Scheduled Execution (the sample as the one model partition).
+    /// Whether the sample at the current time is still open: inputs set now
+    /// count for it (after initialization, until the tick at the start time
+    /// is activated).
+    fn sample_open(&self) -> bool {
+        false
+    }
+    /// Closes the sample at the current time: inputs set from now on count
+    /// for the next one (after an activation has taken its sample).
+    fn close_sample(&mut self) {}
 }
 
 /// A [`StagedModel`] behind fmukit: the staged values and, once built, the running model.
@@ -129,6 +137,9 @@ pub struct Staged<S: StagedModel> {
     start_time: f64,
     interface: Interface,
     running: Option<S>,
+    /// Whether initialization has ended: an output set now is a continuous
+    /// state (Model Exchange), one set before is an initial state.
+    initialized: bool,
     /// The model dropped last, kept only for [`StagedModel::start_after`] to
     /// reuse its designs; nothing of it is visible through the API.
     retired: Option<S>,
@@ -142,6 +153,7 @@ impl<S: StagedModel> Clone for Staged<S> {
             start_time: self.start_time,
             interface: self.interface,
             running: self.running.clone(),
+            initialized: self.initialized,
             // A cache: a copy builds its designs anew if it needs them.
             retired: None,
         }
@@ -151,7 +163,15 @@ impl<S: StagedModel> Clone for Staged<S> {
 impl<S: StagedModel> Default for Staged<S> {
     fn default() -> Self {
         let (parameters, inputs) = S::defaults();
-        Staged { parameters, inputs, start_time: 0.0, interface: Interface::CoSimulation, running: None, retired: None }
+        Staged {
+            parameters,
+            inputs,
+            start_time: 0.0,
+            interface: Interface::CoSimulation,
+            running: None,
+            initialized: false,
+            retired: None,
+        }
     }
 }
 
@@ -160,7 +180,8 @@ impl<S: StagedModel> Staged<S> {
     #[inline]
     pub fn running(&mut self) -> ModelResult<&mut S> {
         if self.running.is_none() {
-            self.running = Some(S::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
+            self.running =
+                Some(S::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
         }
         self.running.as_mut().ok_or_else(|| "internal error: no model".to_string())
     }
@@ -208,13 +229,40 @@ impl<S: StagedModel> Model for Staged<S> {
     fn set_batch(&mut self, batch: &[(&Variable, usize, Value<'_>)]) -> ModelResult {
         let mut inputs = self.inputs;
         let mut parameters: Option<S::Parameters> = None;
+        let mut states: Option<Vec<f64>> = None;
         for &(variable, _, value) in batch {
-            if variable.causality == fmukit::Causality::Parameter {
-                let parameters = parameters.get_or_insert_with(|| self.parameters.clone());
-                S::store_parameter(parameters, variable, value)?;
-            } else {
-                S::store_input(&mut inputs, variable, value)?;
+            match variable.causality {
+                fmukit::Causality::Input => S::store_input(&mut inputs, variable, value)?,
+                // fmukit lets an output be set only as a continuous state after
+                // initialization (Model Exchange, FMI 2.0.5 §3.2.3, FMI 3.0.2
+                // §3.2.1) or, before, for its exact start value: the initial
+                // state, fixed before the model starts as a parameter is.
+                fmukit::Causality::Output if self.initialized => {
+                    let table = &fmukit::description::registered::<Self>()?.variables;
+                    let continuous = table.continuous_states();
+                    let index = continuous.iter().position(|v| v.value_reference == variable.value_reference);
+                    let (Some(k), Value::Real(x)) = (index, value) else {
+                        return Err(format!("{} is not a continuous state", variable.name));
+                    };
+                    let states = match states.as_mut() {
+                        Some(states) => states,
+                        None => {
+                            let mut x = vec![0.0; continuous.len()];
+                            self.running()?.continuous_states(&mut x)?;
+                            states.insert(x)
+                        }
+                    };
+                    states[k] = x;
+                }
+                _ => {
+                    let parameters = parameters.get_or_insert_with(|| self.parameters.clone());
+                    S::store_parameter(parameters, variable, value)?;
+                }
             }
+        }
+        if let Some(x) = &states {
+            // As fmi*SetContinuousStates would: nothing else changes.
+            self.running()?.set_continuous_states(x)?;
         }
         if let Some(model) = self.running.as_mut() {
             if inputs != self.inputs {
@@ -233,15 +281,14 @@ impl<S: StagedModel> Model for Staged<S> {
 
     fn enter_initialization_mode(&mut self, start_time: f64, _stop_time: Option<f64>) -> ModelResult {
         self.start_time = start_time;
+        self.initialized = false;
         self.retire();
         Ok(())
     }
 
     fn exit_initialization_mode(&mut self) -> ModelResult {
-        if self.interface == Interface::ScheduledExecution {
-            S::check_scheduled(&self.parameters)?;
-        }
         self.running()?;
+        self.initialized = true;
         Ok(())
     }
 
@@ -342,6 +389,7 @@ impl<S: StagedModel> Snapshot for Staged<S> {
         self.inputs = inputs;
         self.start_time = S::saved_start_time(saved);
         self.running = running;
+        self.initialized = initialized;
         Ok(())
     }
 
@@ -355,19 +403,26 @@ impl<S: StagedModel> Snapshot for Staged<S> {
 }
 
 /// Scheduled Execution of a model whose one partition is its sample: the
-/// clock `sample` ticks every `sample_period` from the start time; the tick
-/// at the start time is the sample initialization takes, and each later
-/// activation runs the model to its tick, as a Co-Simulation step does.
+/// clock `sample` ticks at `t_k = startTime + k·interval`, `t_0` included
+/// (fmukit has checked that `time` is the next tick, FMI 3.0.2 §5.2.1). The
+/// activation computes the sample of `t_k` from the inputs set for it
+/// (§5.2.1: it "will compute the variables of the model partition for the
+/// current activationTime"): the model steps to `t_k` — the same call as a
+/// Co-Simulation step to `t_k`, so the same numbers — and closes the sample,
+/// so that inputs set afterwards count for the next tick. At `t_0` the model
+/// is already there, its sample open since initialization: the inputs set
+/// before the activation enter it, and the activation closes it.
 impl<S: StagedModel> ScheduledExecution for Staged<S> {
     fn partitions() -> &'static [Binding] {
         &[Binding::SampleClock]
     }
 
     fn activate_model_partition(&mut self, _clock: &Variable, time: f64) -> ModelResult {
-        if time == self.start_time {
-            // The tick at startTime: its sample was taken by initialization.
-            return Ok(());
+        let model = self.running()?;
+        if !model.sample_open() {
+            model.step_to(time)?;
         }
-        self.running()?.step_to(time)
+        model.close_sample();
+        Ok(())
     }
 }

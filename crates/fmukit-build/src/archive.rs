@@ -27,12 +27,15 @@ pub enum PackageError {
     Zip { path: PathBuf, source: zip::result::ZipError },
     /// The FMU does not exist in this edition, or its description fails its checks.
     Description(String),
+    /// A library is not what its platform needs (a macOS library that is no Mach-O).
+    Library { path: PathBuf, message: String },
 }
 
 impl std::fmt::Display for PackageError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             PackageError::Io { path, source } => write!(f, "{}: {source}", path.display()),
+            PackageError::Library { path, message } => write!(f, "{}: {message}", path.display()),
             PackageError::Zip { path, source } => write!(f, "{}: zip: {source}", path.display()),
             PackageError::Description(message) => f.write_str(message),
         }
@@ -74,7 +77,21 @@ pub fn write_fmu(
     })?;
     let mut entries: Vec<(String, Vec<u8>)> = vec![(MODEL_DESCRIPTION_ENTRY.to_string(), xml.as_bytes().to_vec())];
     for (entry, path) in libraries.entries(edition, description.model_identifier()) {
-        entries.push((entry, fs::read(&path).map_err(io_error(&path))?));
+        let bytes = fs::read(&path).map_err(io_error(&path))?;
+        // FMI 3.0's macOS folders each get the thin slice of their
+        // architecture (a universal dylib is cut; a thin one fills its own
+        // folder only); FMI 2.0's darwin64 keeps the file as it is.
+        let darwin3 =
+            ["x86_64-darwin", "aarch64-darwin"].into_iter().find(|f| entry.starts_with(&format!("binaries/{f}/")));
+        match darwin3.filter(|_| edition == Edition::Fmi3) {
+            Some(folder) => {
+                let library = |message| PackageError::Library { path: path.clone(), message };
+                if let Some(slice) = crate::macho::slice_for(folder, &bytes).map_err(library)? {
+                    entries.push((entry, slice));
+                }
+            }
+            None => entries.push((entry, bytes)),
+        }
     }
     entries
         .push((DOCUMENTATION_ENTRY.to_string(), crate::documentation::index_html(description, edition).into_bytes()));

@@ -27,6 +27,7 @@ pub mod archive;
 pub mod cli;
 pub mod cross;
 pub mod documentation;
+pub mod macho;
 pub mod platform;
 
 use std::path::{Path, PathBuf};

@@ -40,6 +40,13 @@ pub trait CoSimulationSlot<M: Model>: 'static {
         -> ModelResult<Stepped>;
     /// Where the next step must begin, the instance's time being `time`.
     fn current_time(state: &Self::State, time: f64) -> f64;
+    /// Where a step the importer asked from `current` (checked to be the
+    /// current time up to rounding) begins. Default: the current time.
+    #[inline(always)]
+    fn step_start(state: &Self::State, time: f64, current: f64) -> f64 {
+        let _ = current;
+        Self::current_time(state, time)
+    }
     /// FMI 3.0 Event Mode in Co-Simulation: handles what is due now.
     fn update_discrete_states(model: &mut M, state: &mut Self::State) -> ModelResult<EventUpdate>;
     /// FMI 3.0 Reconfiguration Mode ended: structural parameters may have
@@ -138,6 +145,14 @@ impl<M: CoSimulation> CoSimulationSlot<M> for On {
     #[inline]
     fn current_time(_: &(), time: f64) -> f64 {
         time
+    }
+    /// The model steps itself from the importer's communication point, so
+    /// that the step ends at `currentCommunicationPoint +
+    /// communicationStepSize` exactly, as the importer reckons it (FMI 2.0.5
+    /// §4.2.2, FMI 3.0.2 §4.2.1), not at a sum rounded otherwise.
+    #[inline(always)]
+    fn step_start(_: &(), _: f64, current: f64) -> f64 {
+        current
     }
     fn update_discrete_states(model: &mut M, _: &mut ()) -> ModelResult<EventUpdate> {
         model.update_discrete_states()

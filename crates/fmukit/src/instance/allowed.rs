@@ -71,6 +71,8 @@ pub const GET_CLOCK_SE: &[Phase] = &[StepComplete];
 /// `fmi3GetInterval*`: Initialization and Event Mode (§2.3.3, §2.3.5), Clock Activation Mode (§5.2.1).
 pub const GET_INTERVAL: &[Phase] = &[InitializationMode, EventMode];
 pub const GET_INTERVAL_SE: &[Phase] = &[InitializationMode, StepComplete];
+/// `fmi3GetShift*`: Initialization Mode (§2.3.3).
+pub const GET_SHIFT: &[Phase] = &[InitializationMode];
 pub const NEW_DISCRETE_STATES: &[Phase] = &[EventMode];
 pub const ENTER_CONTINUOUS_TIME_MODE: &[Phase] = &[EventMode];
 pub const COMPLETED_INTEGRATOR_STEP: &[Phase] = &[ContinuousTimeMode];

@@ -40,7 +40,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         let table = &self.description.variables;
         match table.by_value_reference(vr) {
             Some(v) if v.value_type == ValueType::Clock => Ok(v),
-            Some(v) => Err(CallError::error(format!("value reference {vr} is \"{}\", not a clock", v.name))),
+            Some(v) => Err(CallError::error(format!("value reference {vr} (\"{}\") is not a clock", v.name))),
             None => {
                 let clocks: Vec<String> =
                     table.clocks().map(|c| format!("\"{}\" = {}", c.name, c.value_reference)).collect();
@@ -71,10 +71,21 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             return Err(CallError::error(format!("activationTime = {time} is before startTime = {}", self.start_time)));
         }
         let last = self.activations.iter().find(|a| a.clock == clock).copied();
-        if let Some(last) = last {
-            if time <= last.time {
+        let constant = variable
+            .clock
+            .is_some_and(|c| c.interval_variability == IntervalVariability::Constant && c.interval.is_some());
+        if let (Some(last), false) = (last, constant) {
+            if time == last.time {
                 return Err(CallError::error(format!(
-                    "activationTime = {time} does not follow the previous activation of \"{}\" at {} (FMI 3.0 §5.2.1: activation times increase)",
+                    "activationTime = {time}: \"{}\" was already activated at that time (FMI 3.0.2 §5.2.1: once per \
+                     clock and time)",
+                    variable.name
+                )));
+            }
+            if time < last.time {
+                return Err(CallError::error(format!(
+                    "activationTime = {time} precedes the previous activation of \"{}\" at {} (FMI 3.0.2 §5.2.1: \
+                     activation times increase strictly)",
                     variable.name, last.time
                 )));
             }
@@ -98,7 +109,9 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         Ok(())
     }
 
-    /// The tick index of `time` on a constant clock's grid, checked to be the next one.
+    /// The tick index of `time` on a constant clock's grid, checked to be the
+    /// next one: on the grid (within rounding), not a tick already activated
+    /// (§5.2.1: strictly increasing, once per clock and time), none skipped.
     fn tick_of(&self, clock: &Variable<M::Binding>, time: f64, last: Option<Activation>) -> CallResult<Option<i64>> {
         let Some(attributes) = clock.clock else { return Ok(None) };
         if attributes.interval_variability != IntervalVariability::Constant {
@@ -109,15 +122,54 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         let k = ((time - origin) / interval).round();
         let on_grid = (time - (origin + k * interval)).abs() <= TICK_TOLERANCE * interval;
         let expected = last.and_then(|a| a.tick).map_or(0, |t| t + 1);
-        if !on_grid || k as i64 != expected {
+        let instant = |k: i64| origin + k as f64 * interval;
+        let schedule = format!("the clock \"{}\" ticks every {interval} s from {origin}", clock.name);
+        if !on_grid {
             return Err(CallError::error(format!(
-                "activationTime = {time} is not the next tick of the clock \"{}\": that is {} (ticks every {interval} s from \
-                 {origin}; one activation per tick, in order)",
-                clock.name,
-                origin + expected as f64 * interval
+                "activationTime = {time} is not a tick: {schedule}; the next tick is {}",
+                instant(expected)
+            )));
+        }
+        let k = k as i64;
+        if k < expected {
+            return Err(CallError::error(format!(
+                "activationTime = {time}: the tick at {} was already activated; activations of a clock have strictly \
+                 increasing times, once per tick (FMI 3.0.2 §5.2.1); the next tick is {}",
+                instant(k),
+                instant(expected)
+            )));
+        }
+        if k > expected {
+            return Err(CallError::error(format!(
+                "activationTime = {time} skips the tick at {}: {schedule}, and each tick is activated in order (a \
+                 periodic clock of constant interval, FMI 3.0.2 §2.2.8)",
+                instant(expected)
             )));
         }
         Ok(Some(expected))
+    }
+
+    /// `fmi3GetShiftDecimal`: the declared shift of each periodic clock (0
+    /// where none is declared), in Initialization Mode (FMI 3.0.2 §2.3.3;
+    /// §2.2.8, table "Overview of Clock types"). Aperiodic clocks have none.
+    pub fn shifts(&self, vrs: &[u32]) -> CallResult<Vec<f64>> {
+        self.require("GetShiftDecimal", allowed::GET_SHIFT)?;
+        vrs.iter()
+            .map(|&vr| {
+                let clock = self.clock(vr)?;
+                let attributes =
+                    clock.clock.ok_or_else(|| CallError::error("internal error: a clock without attributes"))?;
+                match attributes.interval_variability {
+                    IntervalVariability::Constant | IntervalVariability::Fixed | IntervalVariability::Tunable => {
+                        Ok(attributes.shift.unwrap_or(0.0))
+                    }
+                    _ => Err(CallError::error(format!(
+                        "\"{}\" is an aperiodic clock: it has no shift (FMI 3.0.2 §2.2.8)",
+                        clock.name
+                    ))),
+                }
+            })
+            .collect()
     }
 
     /// `fmi3GetIntervalDecimal`: the interval of each clock (constant: the
@@ -191,7 +243,8 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             let clock = self.clock(vr)?;
             if clock.causality != Causality::Output {
                 return Err(CallError::error(format!(
-                    "\"{}\" is an input clock: in Scheduled Execution the scheduler activates it with fmi3ActivateModelPartition, and it is not read",
+                    "\"{}\" is an input clock: its ticks are signalled with fmi3ActivateModelPartition, and \
+                     fmi3GetClock reads output clocks only (in Clock Update Mode, FMI 3.0.2 §5.2.2)",
                     clock.name
                 )));
             }

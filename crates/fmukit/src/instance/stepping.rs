@@ -56,10 +56,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         self.check_step(current, h)?;
         let options =
             StepOptions { early_return_allowed: false, event_mode_used: false, edition: self.options.edition };
-        // Where the FMU's step begins: its own time (the model's own stepping), or
-        // where the last communication step ended (fmukit's solver, whose internal
-        // steps may be longer than a communication step and not reach it).
-        let now = C::Cs::current_time(&self.solver, self.time);
+        // Where the FMU's step begins: the importer's communication point (the
+        // model's own stepping), or where the last communication step ended
+        // (fmukit's solver, whose internal steps may be longer than a
+        // communication step and not reach it).
+        let now = C::Cs::step_start(&self.solver, self.time, current);
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
         self.simulation_ended = stepped.terminate_simulation;
@@ -82,10 +83,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             event_mode_used: self.options.event_mode_used,
             edition: self.options.edition,
         };
-        // Where the FMU's step begins: its own time (the model's own stepping), or
-        // where the last communication step ended (fmukit's solver, whose internal
-        // steps may be longer than a communication step and not reach it).
-        let now = C::Cs::current_time(&self.solver, self.time);
+        // Where the FMU's step begins: the importer's communication point (the
+        // model's own stepping), or where the last communication step ended
+        // (fmukit's solver, whose internal steps may be longer than a
+        // communication step and not reach it).
+        let now = C::Cs::step_start(&self.solver, self.time, current);
         let stepped = C::Cs::step(&mut self.model, &mut self.solver, now, h, options)?;
         self.time = stepped.time;
         self.simulation_ended = stepped.terminate_simulation;

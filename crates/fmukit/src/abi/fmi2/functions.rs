@@ -79,12 +79,14 @@ pub unsafe fn fmi2Instantiate(
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
     let result = catch_unwind(|| {
-        // FMI 2.0 §2.1.5 lists the callbacks an importer passes; these FMUs
-        // need only the logger (they never allocate through the importer, and
-        // call no stepFinished: steps are synchronous). Without `functions` or
-        // a logger nothing could be reported, so those refusals are silent, as
-        // in the Reference FMUs; NULL allocateMemory, freeMemory and
-        // stepFinished are accepted (fmusim passes NULL for all three).
+        // Only what the FMU cannot work without is required: the callback
+        // struct and, in it, the logger (without one a refusal could not be
+        // reported: that refusal is silent, as in the Reference FMUs'
+        // fmi2Functions.c). allocateMemory and freeMemory may be NULL: fmukit's
+        // FMUs declare canNotUseMemoryManagementFunctions = true, for which
+        // FMI 2.0.5 §2.1.5 says they are "not used in the FMU" and "a null
+        // pointer can be provided" (fmusim passes NULL for both); stepFinished
+        // "can" be NULL in any case (steps are synchronous).
         if functions.is_null() || !functions.is_aligned() {
             return ptr::null_mut();
         }

@@ -3,8 +3,9 @@
 //! clock functions. The importer's scheduler activates the model partition
 //! of an input clock at its ticks; output clocks are read with
 //! `fmi3GetClock`; constant intervals are reported as declared, others by the
-//! model. Shifts and fractional intervals are not offered (fmi3Error with a
-//! message), nor are tunable intervals set by the importer.
+//! model; shifts as declared (0 if none). Fractional intervals and shifts are
+//! not offered (fmi3Error with a message), nor are tunable intervals set by
+//! the importer.
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
@@ -115,7 +116,8 @@ pub unsafe extern "C" fn fmi3SetClock(
             i.check_clocks(input_slice(vrs, n, "valueReferences")?)?;
             Err(CallError::error(match i.options().interface {
                 Interface::ScheduledExecution => {
-                    "in Scheduled Execution an input clock ticks through fmi3ActivateModelPartition, not fmi3SetClock (FMI 3.0 §5.2)"
+                    "fmi3SetClock activates clocks in Event Mode, which Scheduled Execution has not: an input clock's tick \
+                     is signalled with fmi3ActivateModelPartition (FMI 3.0.2 §2.2.8, §5.2.1)"
                 }
                 _ => "clocks are offered in Scheduled Execution only by this FMU",
             }))
@@ -178,11 +180,13 @@ pub unsafe extern "C" fn fmi3GetShiftDecimal(
     instance: Fmi3Instance,
     vrs: *const Fmi3ValueReference,
     n: usize,
-    _shifts: *mut f64,
+    shifts: *mut f64,
 ) -> Status {
     unsafe {
         call(instance, "fmi3GetShiftDecimal", |i| {
-            not_offered(i, input_slice(vrs, n, "valueReferences")?, "no clock has a shift the importer reads")
+            let answers = i.shifts(input_slice(vrs, n, "valueReferences")?)?;
+            output_slice(shifts, n, "shifts")?.copy_from_slice(&answers);
+            Ok(())
         })
     }
 }
