@@ -376,9 +376,11 @@ impl<S: StagedModel> Snapshot for Staged<S> {
 
     fn save(&self) -> S::Saved {
         match &self.running {
-            Some(model) => model.save(),
-            // Not yet running: the staged values are the whole state.
-            None => S::save_unstarted(&self.parameters, &self.inputs, self.start_time),
+            Some(model) if self.initialized => model.save(),
+            // Before initialization ends the staged values are the whole
+            // state: a model built early (to answer a read) is what they
+            // start, so the bytes do not depend on whether a read built it.
+            _ => S::save_unstarted(&self.parameters, &self.inputs, self.start_time),
         }
     }
 

@@ -439,3 +439,12 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
             .map(|e| (e.start_time, e.stop_time, e.step_size.unwrap_or((e.stop_time - e.start_time) / 100.0))),
     }
 }
+
+/// Where two serialized FMU states first differ, for a failure message.
+pub fn blob_difference(before: &[u8], after: Option<&[u8]>) -> String {
+    let Some(after) = after else { return "the state can no longer be serialized".into() };
+    match before.iter().zip(after).position(|(a, b)| a != b) {
+        Some(at) => format!("first difference at byte {at} of {} / {}", before.len(), after.len()),
+        None => format!("{} bytes before, {} after", before.len(), after.len()),
+    }
+}

@@ -115,10 +115,12 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         }
         if !accepted(status) {
             if let Some(before) = before {
-                if i.blob().as_ref() != Some(&before) {
+                let after = i.blob();
+                if after.as_ref() != Some(&before) {
                     report.fail(format!(
-                        "{head} fuzzer (seed {seed}, call {n}): … {}: refused, but the serialized FMU state changed",
-                        recent()
+                        "{head} fuzzer (seed {seed}, call {n}): … {}: refused, but the serialized FMU state changed ({})",
+                        recent(),
+                        crate::describe::blob_difference(&before, after.as_deref())
                     ));
                     break;
                 }

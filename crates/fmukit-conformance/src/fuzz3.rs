@@ -139,9 +139,11 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         }
         if !accepted(status) {
             if let Some(before) = before {
-                if i.blob().as_ref() != Some(&before) {
+                let after = i.blob();
+                if after.as_ref() != Some(&before) {
                     let recent = sequence.iter().rev().take(16).rev().cloned().collect::<Vec<_>>().join(", ");
-                    report.fail(format!("{head} fuzzer (seed {seed}, call {n}): … {recent}: refused, but the serialized FMU state changed (a refused call must change nothing)"));
+                    let difference = crate::describe::blob_difference(&before, after.as_deref());
+                    report.fail(format!("{head} fuzzer (seed {seed}, call {n}): … {recent}: refused, but the serialized FMU state changed ({difference}; a refused call must change nothing)"));
                     break;
                 }
             }

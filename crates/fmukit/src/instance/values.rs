@@ -266,6 +266,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     #[inline]
     pub fn get_fmi2<T: Scalar>(&mut self, function: &str, vrs: &[u32], out: &mut [T]) -> CallResult {
         self.require(function, allowed::GET)?;
+        // Every value reference first: a refused call must not have read (and
+        // so perhaps built) anything.
+        for &vr in vrs {
+            self.fmi2_element(vr, T::FAMILY)?;
+        }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let variable = self.fmi2_element(vr, T::FAMILY)?;
             let value = self.read(variable, 0)?;
@@ -286,6 +291,9 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                     vrs.len(),
                     vrs.len()
                 )));
+            }
+            for &vr in vrs {
+                self.fmi3_scalar(vr, T::FAMILY)?;
             }
             for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
                 let variable = self.fmi3_scalar(vr, T::FAMILY)?;
