@@ -6,13 +6,23 @@
 #   3. cargo run --release                   the main job: target/paper/, incl. the cross-check
 #                                            files that tests/python/test_crosscheck.py replays
 #   4. .venv                                 created / refreshed from tests/python/requirements.txt
-#   5. cargo test --release                  every Rust test (unit, integration incl. the rust-fmi
-#                                            importer and the call-sequence fuzz test, doc tests),
-#                                            release like the packaged FMU
+#   4b. scripts/bundle_reference_ports.sh    the Reference FMUs' models written anew on fmukit
+#                                            (reference/*), bundled by `cargo fmukit bundle`
+#                                            into target/reference-fmu/ (issue 23)
+#   5. cargo test --workspace                every Rust test of every crate of the workspace: the
+#                                            helicopter (unit, integration incl. the rust-fmi
+#                                            importer and the call-sequence fuzz tests, doc tests),
+#                                            fmukit, fmukit-build, and the conformance harness run
+#                                            by each model crate on itself (reference ports and
+#                                            the helicopter); profile test-release: the release
+#                                            code without its fat LTO (Cargo.toml)
 #   5b. cargo test --target x86_64-pc-windows-gnu (issue 16): the C-ABI tests as win64
 #                                            programs under Wine (scripts/wine.sh)
 #   6. scripts/leak_check.sh                 10,000 C-ABI cycles under valgrind (2,000 ME, 2,000 FMI 3.0), zero leaks
-#   7. pytest tests/python                   fmpy, fmutool, libcosimpy, scipy references
+#   6b. cargo publish --dry-run              the generic crates (fmukit, fmukit-build,
+#                                            fmukit-conformance) package and build as published
+#   7. pytest tests/python                   fmpy, fmutool, libcosimpy, scipy references, and the
+#                                            reference ports against the Reference FMUs' results
 #   3b. scripts/release.sh                every platform in target/fmu (issue 16), then the
 #                                            win64 harness and Wine for the cross-platform tests
 #   8. scripts/fresh_clone_check.sh          the repository stands alone: a clone of HEAD
@@ -198,11 +208,18 @@ fi
     | grep -i -E '^(fmpy|fmu.manipulation.toolbox|libcosimpy|numpy|scipy|control|pytest)==' || true
 section_done ok
 
+section "reference ports (cargo fmukit bundle)"
+# Issue 23: each port's FMUs, both editions, for tests/python/test_reference_ports.py.
+PROFILE=test-release scripts/bundle_reference_ports.sh
+section_done ok
+
 # From here on failures are collected, so that both test suites always report.
 FAILED=0
 
-section "cargo test --release"
-if cargo test --release --no-fail-fast; then section_done ok; else section_done FAILED; FAILED=1; fi
+section "cargo test --workspace"
+# Every crate's tests; the release code without fat LTO (profile test-release):
+# the FMUs the tests load from target/fmu are the release ones packaged above.
+if cargo test --workspace --profile test-release --no-fail-fast; then section_done ok; else section_done FAILED; FAILED=1; fi
 
 section "cargo test under Wine (win64)"
 # Issue 16: the C-ABI tests (every function in every state, saved states incl. a blob
@@ -212,7 +229,7 @@ section "cargo test under Wine (win64)"
 # built for x86_64-pc-windows-gnu and run under Wine
 # (scripts/wine.sh). They link the library statically; the packaged DLL itself is
 # driven under Wine by tests/python/test_cross_platform.py.
-if CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$ROOT/scripts/wine.sh" cargo test --release \
+if CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$ROOT/scripts/wine.sh" cargo test --profile test-release \
     --target x86_64-pc-windows-gnu --no-fail-fast \
     --test state_table --test saved_states --test fmi2_abi --test digital --test fmi3_abi \
     --test state_table_fmi3; then
@@ -225,6 +242,16 @@ fi
 section "leak check (valgrind)"
 # 10,000 instantiate/initialize/step/get-state/serialize/free cycles (issue 5, proof b).
 if scripts/leak_check.sh; then section_done ok; else section_done FAILED; FAILED=1; fi
+
+section "publishable crates (cargo publish --dry-run)"
+# Issue 23: the generic crates package and build from their .crate files alone
+# (the reference ports and heli-fmu are not published: publish = false / excluded).
+if cargo publish --dry-run --workspace --exclude heli-fmu --allow-dirty; then
+    section_done ok
+else
+    section_done FAILED
+    FAILED=1
+fi
 
 section "pytest tests/python"
 # shellcheck disable=SC2086
