@@ -264,18 +264,23 @@ def test_darwin64_is_universal_and_links_only_libsystem():
 @pytest.mark.skipif("darwin64" not in PLATFORMS, reason="HELI_PLATFORMS excludes darwin64")
 def test_fmi3_macos_folders_hold_the_thin_slice_of_their_architecture():
     """FMI 3.0 §2.5.1.4: x86_64-darwin holds an x86_64 Mach-O, aarch64-darwin an arm64
-    one, each thin (not the universal file twice) and byte for byte the slice of that
-    architecture in the FMI 2.0 FMU's universal dylib."""
+    one, each thin (not the universal file twice) and, for the FMUs of both editions,
+    byte for byte the slice of that architecture in the FMI 2.0 FMU's universal dylib."""
     universal = {}
     for label, folder, model_identifier, data in _binaries("darwin64", with_folder=True):
         if folder == "darwin64" and label.startswith(f"{model_identifier}.fmu"):
             universal[model_identifier] = _fat_slices(label, data)
     thin = [b for b in _binaries("darwin64", with_folder=True) if b[1] != "darwin64"]
-    assert len(thin) == 2 * len(EVERY_FMU), f"{len(thin)} FMI 3.0 macOS libraries"
+    # Two thin slices per FMI 3.0 FMU: the four of both editions and HelicopterControllerSE.
+    assert len(thin) == 2 * (len(EVERY_FMU) + len(FMI3_ONLY)), f"{len(thin)} FMI 3.0 macOS libraries"
     for label, folder, model_identifier, data in thin:
         cpu = {"x86_64-darwin": CPU_X86_64, "aarch64-darwin": CPU_ARM64}[folder]
         magic, cputype = struct.unpack_from("<Ii", data, 0)
         assert magic == 0xFEEDFACF, f"{label}: not a thin 64-bit Mach-O (magic {magic:#x})"
         assert cputype == cpu, f"{label}: CPU type {cputype:#x} in {folder}"
-        assert data == universal[model_identifier][cpu], f"{label}: not the {folder} slice of the universal dylib"
+        if model_identifier in FMI3_ONLY:
+            # No FMI 2.0 edition to compare with: the slice is checked on its own below.
+            assert model_identifier not in universal
+        else:
+            assert data == universal[model_identifier][cpu], f"{label}: not the {folder} slice of the universal dylib"
         _check_slice(label, folder, data)
