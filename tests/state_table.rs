@@ -16,8 +16,8 @@
 //! `fmi2GetRealStatus(fmi2LastSuccessfulTime)` (legal after initialization) and
 //! `fmi2SetReal` with no variables (legal until terminated).
 //!
-//! The expected table is independent of `src/fmi2/instance.rs` (its `allowed`
-//! module is not used). The standard's states `stepInProgress`, `stepFailed`,
+//! The expected table is independent of fmukit's
+//! (`crates/fmukit/src/instance/allowed.rs` is not used). The standard's states `stepInProgress`, `stepFailed`,
 //! `stepCanceled`, `error` and `fatal` are not reachable: `fmi2DoStep` is
 //! synchronous (`canRunAsynchronuously` is not declared, so false) and never
 //! returns fmi2Pending or fmi2Discard, and after fmi2Error these FMUs stay in the

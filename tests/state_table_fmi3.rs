@@ -16,7 +16,8 @@
 //! (Co-Simulation: Step Mode); a function a state does not list is an error
 //! there ("When detecting illegal arguments or a function call not allowed in
 //! the current state according to the respective state machine, the FMU must
-//! return fmi3Error", §2.2.3). It does not use `src/fmu/instance.rs`.
+//! return fmi3Error", §2.2.3). It does not use fmukit's table
+//! (`crates/fmukit/src/instance/allowed.rs`).
 //!
 //! Where the FMU deliberately answers otherwise, the cell is listed in
 //! [`DIFFERENCES`] with the standard's answer, the FMU's and why: the test

@@ -3,10 +3,12 @@
 //! editions' `modelDescription.xml` and fmukit-build the documentation from
 //! the same table.
 //!
-//! `vocabulary.rs` holds this product's bindings, units and enumerations;
-//! `parts.rs` the groups of variables several FMUs share; `helicopter.rs`,
-//! `plant.rs`, `controller.rs`, `turbulence.rs` one table each; `pages.rs`
-//! the hand-written parts of the FMUs' documentation pages.
+//! `vocabulary.rs` holds this product's bindings, units, enumerations and
+//! FMU-state format; `parts.rs` the groups of variables several FMUs share,
+//! `scales.rs` the uncertainty scales, `clock.rs` the Scheduled Execution
+//! clock; `helicopter.rs`, `plant.rs`, `controller.rs`, `controller_se.rs`,
+//! `turbulence.rs` one table each; `pages.rs` the hand-written parts of the
+//! FMUs' documentation pages.
 
 pub mod clock;
 pub mod controller;

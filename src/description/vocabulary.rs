@@ -161,6 +161,11 @@ pub const AUTHORSHIP: fmukit::Authorship = fmukit::Authorship {
     version: Some(env!("CARGO_PKG_VERSION")),
     license: Some("MIT"),
     copyright: None,
+    // The value from when `build.rs` generated the descriptions; there is no
+    // `build.rs` now (fmukit renders them at run time), and the value stays on
+    // purpose: every modelDescription.xml stays byte-identical, and with it
+    // every GUID and instantiation token (hashes of the description, and the
+    // identity a serialised FMU state carries).
     generation_tool: Some("heli-fmu build.rs"),
 };
 

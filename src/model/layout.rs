@@ -1,7 +1,8 @@
 //! State and input layout of the paper's eq. (11): order, names, units, meanings.
 //!
-//! Self-contained (no `use`): `build.rs` compiles this file too, so that the
-//! generated modelDescription.xml and the runtime read the same list.
+//! The FMUs' variable tables (`src/description/`) are built from these lists,
+//! and fmukit renders each modelDescription.xml from the tables at run time,
+//! so that the description and the simulation read the same list.
 
 /// Number of states, eq. (11).
 pub const N_STATES: usize = 13;

@@ -1,5 +1,5 @@
 """The FMI 3.0 descriptions: the committed copies in ``modelDescription/fmi3/``
-(``tests/description.rs`` keeps them equal to what ``build.rs`` generates) are
+(``tests/description.rs`` keeps them equal to what fmukit renders from the tables) are
 valid against the FMI 3.0.2 XML schemas in ``schemas/fmi3/`` and pass fmpy's
 checks (schema, names, start values, causality/variability/initial, units,
 ModelStructure), and the packaged ``target/fmu/fmi3/*.fmu`` carry them.
