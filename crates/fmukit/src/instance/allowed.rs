@@ -47,9 +47,11 @@ pub const DO_STEP: &[Phase] = &[StepComplete];
 pub const STATUS: &[Phase] = &[StepComplete, Terminated];
 pub const INPUT_DERIVATIVES: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
 pub const OUTPUT_DERIVATIVES: &[Phase] = &[StepComplete, Terminated];
-// Model Exchange (the table of FMI 2.0, §3.2.3; the same masks as the
-// Reference FMUs' fmi2Functions.c). Which variables may be set where is
-// checked per variable (`values.rs`).
+// Model Exchange (the table of FMI 2.0, §3.2.3; the Reference FMUs'
+// fmi2Functions.c has the same masks but for fmi2SetTime in Event Mode, which
+// it allows for every FMU, and fmi2GetDerivatives and
+// fmi2GetNominalsOfContinuousStates in Initialization Mode, which it refuses).
+// Which variables may be set where is checked per variable (`values.rs`).
 pub const ENTER_EVENT_MODE: &[Phase] = &[EventMode, ContinuousTimeMode];
 /// FMI 3.0 Model Exchange (§3.2.1): into Event Mode from Continuous-Time Mode only.
 pub const ENTER_EVENT_MODE_FMI3: &[Phase] = &[ContinuousTimeMode];
@@ -90,7 +92,7 @@ pub const GET_DERIVATIVES_FMI3: &[Phase] = GET_CONTINUOUS_STATES;
 pub const GET_NOMINALS: &[Phase] = &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, Terminated];
 /// FMI 3.0 (§3.2): Initialization Mode, super state Initialized, Terminated.
 pub const GET_NOMINALS_FMI3: &[Phase] = &[InitializationMode, EventMode, ContinuousTimeMode, Terminated];
-/// FMU states: FMI 2.0 §2.1.8 and FMI 3.0 §2.2.10 allow them in every state
+/// FMU states: FMI 2.0 §2.1.8 and FMI 3.0 §2.2.7.4 allow them in every state
 /// after instantiation; not inside the configuration modes.
 pub const FMU_STATE: &[Phase] =
     &[Instantiated, InitializationMode, EventMode, ContinuousTimeMode, StepComplete, Terminated];
