@@ -1,10 +1,15 @@
 //! What the harness knows of an FMU: only its description (the registry's
 //! [`fmukit::DescriptionInfo`]: the variables without bindings, the FMI 3.0
 //! variables, the identities, and the `modelDescription.xml` texts, whose
-//! capability flags are read from the XML as an importer reads them).
+//! capability flags are read from the XML as an importer reads them), and
+//! the files its `resources/` folder holds, which the harness unpacks as an
+//! importer unpacks the `.fmu` ([`Resources`]).
 
-use fmukit::{Causality, DescriptionInfo, Dimension, Initial, Start, ValueType, Variability};
+use fmukit::{Causality, ClockAttributes, DescriptionInfo, Dimension, Initial, Start, ValueType, Variability};
 use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 /// The C type a variable travels as in an edition.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -134,8 +139,11 @@ pub struct Var {
     pub start: Vec<Val>,
     /// The number of elements (1 for a scalar).
     pub n: usize,
-    /// FMI 3.0 extents (empty for a scalar).
+    /// FMI 3.0 extents (empty for a scalar), as the start values of the
+    /// structural parameters make them.
     pub dims: Vec<usize>,
+    /// For each dimension, the structural parameter that sizes it (None: a fixed extent).
+    pub dim_refs: Vec<Option<u32>>,
     /// FMI 3.0: the value references the description gives its elements
     /// beyond `vr` (a run of FMI 2.0 scalars served as one array); none of
     /// them is an FMI 3.0 value reference unless another variable has it.
@@ -147,6 +155,8 @@ pub struct Var {
     pub reinit: bool,
     /// Clock: an input clock (activated by the importer).
     pub input_clock: bool,
+    /// Clock: its attributes (the kind of clock, FMI 3.0.2 §2.2.8, table "Overview of Clock types").
+    pub clock: Option<ClockAttributes>,
 }
 
 impl Var {
@@ -235,6 +245,11 @@ pub struct EditionInfo {
     /// The continuous states' count (elements) and the event indicators' count.
     pub nx: usize,
     pub nz: usize,
+    /// Where the FMU's unpacked resources are, as this edition names them at
+    /// instantiation (FMI 2.0 `fmuResourceLocation`, a `file:` URI; FMI 3.0
+    /// `resourcePath`, an absolute path ending in a separator); None for an
+    /// FMU without resources (NULL is passed).
+    pub resource_location: Option<String>,
 }
 
 impl EditionInfo {
@@ -259,6 +274,34 @@ impl EditionInfo {
     pub fn has_tunable_structural_parameters(&self) -> bool {
         self.vars.iter().any(|v| v.causality == Causality::StructuralParameter && v.tunable())
     }
+    /// This edition with the arrays sized by `structural` (the structural
+    /// parameters' current values by value reference; those not listed keep
+    /// their start): element counts, extents and the continuous states' count
+    /// follow, and an array whose extents changed has no start value any more
+    /// ("Changing any dimension of a variable … invalidates the variable's
+    /// current value (including its start value)", FMI 3.0.2 §2.4.7.2).
+    pub fn resized(&self, structural: &BTreeMap<u32, u64>) -> EditionInfo {
+        let mut resized = self.clone();
+        for v in resized.vars.iter_mut().filter(|v| v.dim_refs.iter().any(Option::is_some)) {
+            let dims: Vec<usize> = v
+                .dims
+                .iter()
+                .zip(&v.dim_refs)
+                .map(|(&extent, r)| match r.and_then(|vr| structural.get(&vr)) {
+                    Some(&value) => usize::try_from(value).unwrap_or(usize::MAX),
+                    None => extent,
+                })
+                .collect();
+            if dims != v.dims {
+                v.n = dims.iter().try_fold(1usize, |n, &d| n.checked_mul(d)).unwrap_or(usize::MAX);
+                v.dims = dims;
+                v.start.clear();
+            }
+        }
+        resized.nx = resized.vars.iter().filter(|v| v.state).map(|v| v.n).sum();
+        resized
+    }
+
     /// A value reference no variable has.
     pub fn unknown_vr(&self) -> u32 {
         (0..u32::MAX).rev().find(|vr| self.by_vr(*vr).is_none()).unwrap_or(u32::MAX)
@@ -273,6 +316,76 @@ pub struct FmuInfo {
     pub fmi3: Option<EditionInfo>,
     /// DefaultExperiment: start, stop, step.
     pub experiment: Option<(f64, f64, f64)>,
+    /// The unpacked `resources/` folder (removed when the last copy goes).
+    pub resources: Option<Arc<Resources>>,
+}
+
+/// An FMU's `resources/` folder, unpacked into a temporary directory of its
+/// own as an importer unpacks the `.fmu` (FMI 2.0.5 §2.3, FMI 3.0.2 §2.5.1:
+/// the FMU reads its files from the location passed at instantiation).
+#[derive(Debug)]
+pub struct Resources {
+    /// The `resources` folder itself.
+    pub folder: PathBuf,
+    /// The temporary directory that holds it.
+    root: PathBuf,
+}
+
+impl Resources {
+    /// Writes `files` (paths relative to `resources/`) into a new temporary directory.
+    pub fn unpack(model_identifier: &str, files: &[(&str, &[u8])]) -> std::io::Result<Resources> {
+        static UNPACKED: AtomicUsize = AtomicUsize::new(0);
+        let n = UNPACKED.fetch_add(1, Ordering::Relaxed);
+        let root =
+            std::env::temp_dir().join(format!("fmukit-conformance-{}-{model_identifier}-{n}", std::process::id()));
+        let folder = root.join("resources");
+        std::fs::create_dir_all(&folder)?;
+        let resources = Resources { folder, root };
+        for (name, bytes) in files {
+            let path = resources.folder.join(name);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent)?;
+            }
+            std::fs::write(&path, bytes)?;
+        }
+        Ok(resources)
+    }
+
+    /// FMI 2.0 `fmuResourceLocation`: the folder as a `file:` URI (FMI 2.0.5 §2.1.5, RFC 3986).
+    pub fn uri(&self) -> String {
+        file_uri(&self.folder)
+    }
+
+    /// FMI 3.0 `resourcePath`: "the absolute file path (with a trailing file separator)" (FMI 3.0.2 §2.3.1).
+    pub fn path(&self) -> String {
+        let mut path = self.folder.display().to_string();
+        path.push(std::path::MAIN_SEPARATOR);
+        path
+    }
+}
+
+impl Drop for Resources {
+    fn drop(&mut self) {
+        // A temporary directory of the harness's own; a failure to remove it loses nothing.
+        let _ = std::fs::remove_dir_all(&self.root);
+    }
+}
+
+/// `file:///…` with every byte outside RFC 3986's unreserved set and `/` percent-encoded.
+pub fn file_uri(path: &Path) -> String {
+    let mut uri = String::from("file://");
+    let text = path.display().to_string();
+    if !text.starts_with('/') {
+        uri.push('/');
+    }
+    for byte in text.replace('\\', "/").bytes() {
+        if byte.is_ascii_alphanumeric() || b"-._~/".contains(&byte) {
+            uri.push(char::from(byte));
+        } else {
+            uri.push_str(&format!("%{byte:02X}"));
+        }
+    }
+    uri
 }
 
 fn start_value(ty: Ty, start: Start) -> Val {
@@ -314,6 +427,20 @@ fn ty_of(value_type: ValueType, fmi3: bool) -> Ty {
 
 /// Reads an FMU's description.
 pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
+    let resources = if info.resources().is_empty() {
+        None
+    } else {
+        match Resources::unpack(info.model_identifier(), info.resources()) {
+            Ok(r) => Some(Arc::new(r)),
+            Err(e) => {
+                eprintln!(
+                    "fmukit-conformance: {}: cannot unpack its resources into a temporary directory ({e}): no resource location is passed",
+                    info.model_identifier()
+                );
+                None
+            }
+        }
+    };
     let table = info.variables();
     let states: Vec<u32> = table.iter().filter_map(|v| v.derivative_of).collect();
     let nz_of =
@@ -342,12 +469,14 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
                     start: v.start.map(|s| vec![start_value(ty, s)]).unwrap_or_default(),
                     n: 1,
                     dims: vec![],
+                    dim_refs: vec![],
                     element_vrs: vec![],
                     min: v.min,
                     max: v.max,
                     state: states.contains(&v.value_reference),
                     reinit: v.reinit,
                     input_clock: false,
+                    clock: None,
                 }
             })
             .collect();
@@ -361,6 +490,7 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
             co_simulation,
             model_exchange,
             scheduled_execution,
+            resource_location: resources.as_ref().map(|r| r.uri()),
         }
     });
     let fmi3 = info.fmi3_xml().filter(|_| interfaces.fmi3).map(|xml| {
@@ -408,12 +538,24 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
                     start,
                     n,
                     dims: if f.is_array() { dims } else { vec![] },
+                    dim_refs: if f.is_array() {
+                        f.dimensions
+                            .iter()
+                            .map(|d| match *d {
+                                Dimension::Parameter(vr) => Some(vr),
+                                Dimension::Fixed(_) => None,
+                            })
+                            .collect()
+                    } else {
+                        vec![]
+                    },
                     element_vrs: f.elements.iter().copied().filter(|&vr| vr != f.value_reference).collect(),
                     min: head.min,
                     max: head.max,
                     state: is_state,
                     reinit: head.reinit,
                     input_clock: head.value_type == ValueType::Clock && head.causality == Causality::Input,
+                    clock: head.clock,
                 })
             })
             .collect();
@@ -427,6 +569,7 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
             co_simulation,
             model_exchange,
             scheduled_execution,
+            resource_location: resources.as_ref().map(|r| r.path()),
         }
     });
     FmuInfo {
@@ -437,5 +580,79 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
         experiment: info
             .default_experiment()
             .map(|e| (e.start_time, e.stop_time, e.step_size.unwrap_or((e.stop_time - e.start_time) / 100.0))),
+        resources,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn array(name: &str, vr: u32, dims: &[usize], dim_refs: &[Option<u32>], state: bool) -> Var {
+        let n = dims.iter().product();
+        Var {
+            name: name.into(),
+            vr,
+            causality: Causality::Local,
+            variability: Variability::Continuous,
+            initial: None,
+            ty: Ty::F64,
+            start: vec![Val::F64(1.0); n],
+            n,
+            dims: dims.to_vec(),
+            dim_refs: dim_refs.to_vec(),
+            element_vrs: vec![],
+            min: None,
+            max: None,
+            state,
+            reinit: false,
+            input_clock: false,
+            clock: None,
+        }
+    }
+
+    fn edition(vars: Vec<Var>) -> EditionInfo {
+        EditionInfo {
+            xml: String::new(),
+            identity: String::new(),
+            nx: vars.iter().filter(|v| v.state).map(|v| v.n).sum(),
+            nz: 0,
+            vars,
+            co_simulation: None,
+            model_exchange: None,
+            scheduled_execution: None,
+            resource_location: None,
+        }
+    }
+
+    #[test]
+    fn arrays_follow_their_structural_parameters() {
+        // x: n × 2 (n the structural parameter 1, start 3), a state; y: 4 fixed.
+        let e = edition(vec![array("x", 10, &[3, 2], &[Some(1), None], true), array("y", 11, &[4], &[None], false)]);
+        assert_eq!(e.nx, 6);
+        let resized = e.resized(&BTreeMap::from([(1, 5)]));
+        let x = resized.by_vr(10).unwrap();
+        assert_eq!((x.n, x.dims.clone()), (10, vec![5, 2]));
+        assert!(x.start.is_empty(), "a resized array has no start value any more");
+        assert_eq!(resized.nx, 10);
+        assert_eq!(resized.by_vr(11).unwrap().n, 4);
+        // Vanishing (min 0 allowed): no elements.
+        assert_eq!(e.resized(&BTreeMap::from([(1, 0)])).by_vr(10).unwrap().n, 0);
+        // The same size keeps the start values; another parameter changes nothing.
+        let same = e.resized(&BTreeMap::from([(1, 3), (2, 7)]));
+        assert_eq!(same.by_vr(10).unwrap().start.len(), 6);
+    }
+
+    #[test]
+    fn resource_locations_as_each_edition_names_them() {
+        assert_eq!(file_uri(Path::new("/tmp/a b/résumé/resources")), "file:///tmp/a%20b/r%C3%A9sum%C3%A9/resources");
+        let resources = Resources::unpack("Test", &[("y.txt", b"a"), ("sub/z.bin", &[0, 1])]).unwrap();
+        assert_eq!(std::fs::read(resources.folder.join("y.txt")).unwrap(), b"a");
+        assert_eq!(std::fs::read(resources.folder.join("sub/z.bin")).unwrap(), [0, 1]);
+        assert!(resources.uri().starts_with("file:///") && resources.uri().ends_with("/resources"));
+        assert!(resources.path().ends_with(&format!("resources{}", std::path::MAIN_SEPARATOR)));
+        let root = resources.root.clone();
+        drop(resources);
+        assert!(!root.exists(), "the temporary directory goes with the last copy");
     }
 }

@@ -146,9 +146,12 @@ impl Instance2 {
         });
         let name = CString::new(name).unwrap_or_default();
         let guid = CString::new(info.identity.as_str()).unwrap_or_default();
+        let location = info.resource_location.as_deref().map(|l| CString::new(l).unwrap_or_default());
+        let location_ptr = location.as_ref().map_or(null(), |l| l.as_ptr());
         // SAFETY: valid strings and callbacks that outlive the instance.
-        let c =
-            unsafe { (api.fmi2Instantiate)(name.as_ptr(), c_int::from(!me), guid.as_ptr(), null(), &*callbacks, 0, 1) };
+        let c = unsafe {
+            (api.fmi2Instantiate)(name.as_ptr(), c_int::from(!me), guid.as_ptr(), location_ptr, &*callbacks, 0, 1)
+        };
         if c.is_null() {
             return Err(format!("fmi2Instantiate returned NULL: {}", log.last()));
         }
@@ -292,6 +295,8 @@ impl Instance3 {
         let env = &*log as *const LogBook as *mut c_void;
         let name = CString::new(name).unwrap_or_default();
         let token = CString::new(info.identity.as_str()).unwrap_or_default();
+        let path = info.resource_location.as_deref().map(|l| CString::new(l).unwrap_or_default());
+        let path_ptr = path.as_ref().map_or(null(), |p| p.as_ptr());
         let on = u8::from(logging);
         // SAFETY: valid strings; the environment outlives the instance.
         let c = unsafe {
@@ -299,7 +304,7 @@ impl Instance3 {
                 Make3::ModelExchange => (api.fmi3InstantiateModelExchange)(
                     name.as_ptr(),
                     token.as_ptr(),
-                    null(),
+                    path_ptr,
                     0,
                     on,
                     env,
@@ -308,7 +313,7 @@ impl Instance3 {
                 Make3::CoSimulation { event_mode, early_return } => (api.fmi3InstantiateCoSimulation)(
                     name.as_ptr(),
                     token.as_ptr(),
-                    null(),
+                    path_ptr,
                     0,
                     on,
                     u8::from(event_mode),
@@ -322,7 +327,7 @@ impl Instance3 {
                 Make3::ScheduledExecution => (api.fmi3InstantiateScheduledExecution)(
                     name.as_ptr(),
                     token.as_ptr(),
-                    null(),
+                    path_ptr,
                     0,
                     on,
                     env,

@@ -25,8 +25,91 @@ struct Model {
     ctx: Ctx,
     stop: Option<f64>,
     tainted: bool,
-    states: Vec<(Fmi2FmuState, State, f64, Option<f64>)>,
+    /// The model asked to end the simulation (FMI 2.0.5 §3.2.2 `terminateSimulation`,
+    /// §4.2.3 `fmi2Terminated`): the importer should stop, and the text leaves
+    /// further event and time calls to the FMU (they may fail).
+    ended: bool,
+    /// Calls left in a run of legal steps ([`crate::fuzz3::run_length`]).
+    burst: usize,
+    /// FMU states of this instance, with what the model knew when each was taken.
+    states: Vec<(Fmi2FmuState, Saved)>,
     freed: Vec<Fmi2FmuState>,
+}
+
+/// What an FMU state restores: the phase, the experiment's start and time,
+/// the stop time and whether odd values had been accepted before it.
+#[derive(Debug, Clone, Copy)]
+struct Saved {
+    phase: State,
+    ctx: Ctx,
+    stop: Option<f64>,
+    tainted: bool,
+    ended: bool,
+}
+
+impl Model {
+    fn saved(&self) -> Saved {
+        // The text does not say which state fmi2SetFMUstate leaves a slave in;
+        // a state taken in stepFailed restores the slave at
+        // fmi2LastSuccessfulTime, with its model's end: as stepComplete, whose
+        // next step the text leaves to the FMU (see `ended`).
+        let phase = if self.phase == State::StepFailed { State::StepMode } else { self.phase };
+        Saved { phase, ctx: self.ctx, stop: self.stop, tainted: self.tainted, ended: self.ended }
+    }
+    fn restore(&mut self, saved: Saved) {
+        self.phase = saved.phase;
+        self.ctx = saved.ctx;
+        self.stop = saved.stop;
+        self.tainted = saved.tainted;
+        self.ended = saved.ended;
+    }
+}
+
+/// The verdict on `fmi2DoStep(t, h)` beyond the state's `base`: the arguments
+/// the text forbids (`communicationStepSize < 0` or NaN, a step past
+/// `stopTime`), and those it leaves to the FMU (not from the FMU's time, zero,
+/// huge or tiny steps, a step below the time's resolution); after the model
+/// ended the simulation, any.
+fn step_verdict(base: Expect, m: &Model, t: f64, h: f64) -> Expect {
+    let past_stop = m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9);
+    let verdict = if h < 0.0 || h.is_nan() || past_stop {
+        combine(base, Expect::Error)
+    } else if t != m.ctx.time || !(1e-12..=1e3).contains(&h) || !(t + h).is_finite() || t + h == t {
+        combine(base, Expect::Either)
+    } else {
+        base
+    };
+    if m.ended && verdict == Expect::Ok {
+        Expect::Either
+    } else {
+        verdict
+    }
+}
+
+/// `fmi2DoStep(t, h)`, and what it does to the model: the time moves on when
+/// it succeeds; `fmi2Discard` with `fmi2Terminated` (the model ended the
+/// simulation, FMI 2.0.5 §4.2.3) leaves the slave in stepFailed at
+/// `fmi2LastSuccessfulTime`.
+fn step(i: &Instance2, m: &mut Model, t: f64, h: f64) -> Status {
+    let a = &i.api;
+    // SAFETY: the instance's pointer and locals.
+    unsafe {
+        let status = (a.fmi2DoStep)(i.c, t, h, 0);
+        if accepted(status) {
+            m.ctx.time = t + h;
+        } else if status == Status::Discard {
+            let mut terminated = 0;
+            let mut last = f64::NAN;
+            (a.fmi2GetBooleanStatus)(i.c, fmukit::abi::fmi2::types::FMI2_TERMINATED, &mut terminated);
+            (a.fmi2GetRealStatus)(i.c, fmukit::abi::fmi2::types::FMI2_LAST_SUCCESSFUL_TIME, &mut last);
+            m.phase = State::StepFailed;
+            m.ended = terminated != 0;
+            if last.is_finite() {
+                m.ctx.time = last;
+            }
+        }
+        status
+    }
 }
 
 fn combine(a: Expect, b: Expect) -> Expect {
@@ -60,6 +143,8 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         ctx: crate::table3::ctx(fmu),
         stop: None,
         tainted: false,
+        ended: false,
+        burst: 0,
         states: vec![],
         freed: vec![],
     };
@@ -79,6 +164,8 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             sequence = vec!["fmi2Instantiate".into()];
         }
         report.calls += 1;
+        let phase_before = m.phase;
+        let ended_before = m.ended;
         let before = if e.fmu_states() { i.blob() } else { None };
         i.log.clear();
         let (what, expect, status) = {
@@ -113,7 +200,20 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             }
             continue;
         }
-        if !accepted(status) {
+        // fmi2Discard of fmi2DoStep moved the slave on to stepFailed (FMI 2.0.5 §4.2.4): not a refusal.
+        let discarded_step =
+            status == Status::Discard && m.phase == State::StepFailed && phase_before != State::StepFailed;
+        // After the model ended the simulation the text leaves further event
+        // calls to the FMU (Model Exchange): one that fails may have moved on.
+        let after_end = ended_before
+            && [
+                "fmi2NewDiscreteStates",
+                "fmi2EnterEventMode",
+                "fmi2EnterContinuousTimeMode",
+                "fmi2CompletedIntegratorStep",
+            ]
+            .contains(&what.as_str());
+        if !accepted(status) && !discarded_step && !after_end {
             if let Some(before) = before {
                 if i.blob().as_ref() != Some(&before) {
                     report.fail(format!(
@@ -157,6 +257,21 @@ fn one_call(
     };
     let soften = |x: Expect, tainted: bool| if tainted && x == Expect::Ok { Expect::Either } else { x };
     let a = &i.api;
+    // Now and then a run of legal steps to the end of the experiment (as in
+    // the FMI 3.0 fuzzer): a model that ends the simulation itself is reached.
+    if kind == Kind::Fmi2CoSimulation && s == State::StepMode {
+        if m.burst == 0 && rng.chance(0.01) {
+            m.burst = crate::fuzz3::run_length(fmu);
+        }
+        if m.burst > 0 {
+            m.burst -= 1;
+            let (t, h) = (m.ctx.time, m.ctx.step);
+            let verdict = soften(step_verdict(cell(F::DoStep), m, t, h), m.tainted);
+            return (format!("fmi2DoStep({t:?}, {h:?}) (a run of steps)"), verdict, step(i, m, t, h));
+        }
+    } else {
+        m.burst = 0;
+    }
     let choice = rng.below(100);
     if choice < 35 {
         let set = rng.chance(0.5);
@@ -246,19 +361,18 @@ fn one_call(
                     if accepted(status) && !h.is_null() {
                         // The allocator may hand out a freed handle's address again.
                         m.freed.retain(|f| *f != h);
-                        m.states.push((h, m.phase, m.ctx.time, m.stop));
+                        let saved = m.saved();
+                        m.states.push((h, saved));
                     }
                     return ("fmi2GetFMUstate".into(), allowed, status);
                 }
                 1 if !m.states.is_empty() => {
-                    let (h, phase, time, stop) = m.states[rng.below(m.states.len())];
+                    let (h, saved) = m.states[rng.below(m.states.len())];
                     let status = (a.fmi2SetFMUstate)(i.c, h);
                     if accepted(status) {
-                        m.phase = phase;
-                        m.ctx.time = time;
-                        m.stop = stop;
+                        m.restore(saved);
                     }
-                    return (format!("fmi2SetFMUstate(a state taken in {phase:?})"), allowed, status);
+                    return (format!("fmi2SetFMUstate(a state taken in {:?})", saved.phase), allowed, status);
                 }
                 2 if !m.states.is_empty() => {
                     let (mut h, ..) = m.states.remove(rng.below(m.states.len()));
@@ -284,7 +398,7 @@ fn one_call(
                     );
                 }
                 _ if !m.states.is_empty() => {
-                    let (h, phase, time, stop) = m.states[rng.below(m.states.len())];
+                    let (h, saved) = m.states[rng.below(m.states.len())];
                     let mut size = 0;
                     let s1 = (a.fmi2SerializedFMUstateSize)(i.c, h, &mut size);
                     let mut bytes = vec![0 as c_char; size];
@@ -305,7 +419,7 @@ fn one_call(
                         if damaged {
                             (a.fmi2FreeFMUstate)(i.c, &mut h2);
                         } else {
-                            m.states.push((h2, phase, time, stop));
+                            m.states.push((h2, saved));
                         }
                     }
                     let verdict = if damaged { combine(allowed, Expect::Either) } else { allowed };
@@ -327,17 +441,8 @@ fn one_call(
                 let h = *rng
                     .pick(&[m.ctx.step, m.ctx.step, m.ctx.step * 2.5, 0.0, -1.0, f64::NAN, 1e300, f64::MAX, 1e-300])
                     .unwrap();
-                let mut verdict = cell(F::DoStep);
-                let past_stop = m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9);
-                if h < 0.0 || h.is_nan() || past_stop {
-                    verdict = combine(verdict, Expect::Error);
-                } else if t != m.ctx.time || !(1e-12..=1e3).contains(&h) || !(t + h).is_finite() || t + h == t {
-                    verdict = combine(verdict, Expect::Either);
-                }
-                let status = (a.fmi2DoStep)(i.c, t, h, 0);
-                if accepted(status) {
-                    m.ctx.time = t + h;
-                }
+                let verdict = step_verdict(cell(F::DoStep), m, t, h);
+                let status = step(i, m, t, h);
                 return (format!("fmi2DoStep({t:?}, {h:?})"), soften(verdict, m.tainted), status);
             }
             if rng.chance(0.5) {
@@ -407,27 +512,61 @@ fn one_call(
     if matches!(f, F::ExitInitializationMode | F::NewDiscreteStates | F::DoStep | F::GetDerivatives) {
         verdict = soften(verdict, m.tainted);
     }
-    // The table's call of fmi2EnterInitializationMode sets the experiment up first in Instantiated:
-    // the harness's own start time then holds.
+    if matches!(f, F::NewDiscreteStates | F::EnterEventMode | F::EnterContinuousTimeMode | F::CompletedIntegratorStep) {
+        verdict = soften(verdict, m.ended);
+    }
+    if f == F::DoStep {
+        let (t, h) = (m.ctx.time, m.ctx.step);
+        let verdict = soften(step_verdict(verdict, m, t, h), m.tainted);
+        return (f.name(), verdict, step(i, m, t, h));
+    }
+    if f == F::NewDiscreteStates {
+        let (status, info) = table2::new_discrete_states(i);
+        if accepted(status) && info.terminate_simulation != 0 {
+            m.ended = true;
+        }
+        return (f.name(), verdict, status);
+    }
+    if f == F::CompletedIntegratorStep {
+        let (mut enter, mut terminate) = (0, 0);
+        // SAFETY: the instance's pointer and locals.
+        let status = unsafe { (a.fmi2CompletedIntegratorStep)(i.c, 1, &mut enter, &mut terminate) };
+        if accepted(status) && terminate != 0 {
+            m.ended = true;
+        }
+        return (f.name(), verdict, status);
+    }
+    // The table's call of fmi2EnterInitializationMode sets the experiment up first in Instantiated
+    // at the model's start time.
     let status = table2::call(i, e, kind, f, s, &m.ctx);
     if accepted(status) {
         m.phase = after(f, kind, s);
         match f {
+            // table2::call restored the state it had just taken (see `Model::saved`).
+            F::SetFMUstate if s == State::StepFailed => m.phase = State::StepMode,
             F::Reset => {
                 *m = Model {
                     phase: State::Instantiated,
                     ctx: crate::table3::ctx(fmu),
                     stop: None,
                     tainted: false,
+                    ended: false,
+                    burst: 0,
                     states: std::mem::take(&mut m.states),
                     freed: std::mem::take(&mut m.freed),
                 };
             }
             F::DoStep => m.ctx.time += m.ctx.step,
+            // table2::call set the experiment up at the model's start time (in
+            // Instantiated; after fmi2SetFMUstate to a state taken there, the
+            // state's), without a stop time.
             F::EnterInitializationMode => {
-                m.ctx.start = crate::table3::ctx(fmu).start;
                 m.ctx.time = m.ctx.start;
                 m.stop = None;
+                m.ended = false;
+                if m.ctx.start.abs() > 1e100 {
+                    m.tainted = true;
+                }
             }
             _ => {}
         }

@@ -18,14 +18,15 @@
 //! refused (the text leaves them to the FMU), but must return in time and,
 //! if refused, change nothing.
 
-use crate::describe::{FmuInfo, Ty, Val, Var};
+use crate::describe::{EditionInfo, FmuInfo, Ty, Val, Var};
 use crate::ffi::{accepted, Instance3};
 use crate::rng::Rng;
 use crate::table3::{self, after, legal_values, make, may_set, standard, Ctx, Expect, F};
 use crate::{Kind, Options, Report, State};
 use fmukit::abi::fmi3::types::Fmi3FmuState;
 use fmukit::abi::fmi3::Api;
-use fmukit::Status;
+use fmukit::{IntervalVariability, Status};
+use std::collections::BTreeMap;
 use std::ptr::{null, null_mut};
 
 /// What the model beside the FMU knows.
@@ -38,9 +39,66 @@ struct Model {
     /// A value accepted that the text leaves to the FMU (non-finite, out of range):
     /// from then on the model's computations may fail, so legal calls may fail too.
     tainted: bool,
-    /// FMU states of this instance: (handle, phase, time, stop) when taken.
-    states: Vec<(Fmi3FmuState, State, f64, Option<f64>)>,
+    /// Where Reconfiguration Mode was entered from (fmi3ExitConfigurationMode returns there).
+    reconfigured_from: State,
+    /// The FMU asked to end the simulation (`terminateSimulation` of fmi3DoStep,
+    /// fmi3UpdateDiscreteStates or fmi3CompletedIntegratorStep: "the FMU requests
+    /// to stop the simulation", FMI 3.0.2 §2.3.5, §3.2.1, §4.2.1): the importer
+    /// should stop, and the text leaves further steps and events to the FMU.
+    ended: bool,
+    /// Calls left in a run of legal steps ([`run_length`]).
+    burst: usize,
+    /// The structural parameters set since instantiation (by value reference):
+    /// the arrays' sizes follow them ([`crate::describe::EditionInfo::resized`]).
+    structural: BTreeMap<u32, u64>,
+    /// Scheduled Execution: the last activation time of each clock (§5.2.1:
+    /// "strictly monotonically increasing activationTime" per clock).
+    activations: BTreeMap<u32, f64>,
+    /// FMU states of this instance, with what the model knew when each was taken.
+    states: Vec<(Fmi3FmuState, Saved)>,
     freed: Vec<Fmi3FmuState>,
+}
+
+/// What an FMU state restores: the phase, the experiment's start and time,
+/// the stop time, whether odd values had been accepted, and where a
+/// reconfiguration came from.
+#[derive(Debug, Clone)]
+struct Saved {
+    phase: State,
+    ctx: Ctx,
+    stop: Option<f64>,
+    tainted: bool,
+    reconfigured_from: State,
+    ended: bool,
+    structural: BTreeMap<u32, u64>,
+    activations: BTreeMap<u32, f64>,
+}
+
+impl Model {
+    fn saved(&self) -> Saved {
+        Saved {
+            phase: self.phase,
+            ctx: self.ctx,
+            stop: self.stop,
+            tainted: self.tainted,
+            reconfigured_from: self.reconfigured_from,
+            ended: self.ended,
+            structural: self.structural.clone(),
+            activations: self.activations.clone(),
+        }
+    }
+    fn restore(&mut self, saved: &Saved) {
+        self.phase = saved.phase;
+        self.ctx = saved.ctx;
+        self.stop = saved.stop;
+        self.tainted = saved.tainted;
+        self.reconfigured_from = saved.reconfigured_from;
+        self.ended = saved.ended;
+        self.structural = saved.structural.clone();
+        self.activations = saved.activations.clone();
+        // The last event before that state is not known here.
+        self.last_event = f64::NEG_INFINITY;
+    }
 }
 
 fn combine(a: Expect, b: Expect) -> Expect {
@@ -75,12 +133,20 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         stop: None,
         last_event: ctx.start,
         tainted: false,
+        reconfigured_from: State::Instantiated,
+        ended: false,
+        burst: 0,
+        structural: BTreeMap::new(),
+        activations: BTreeMap::new(),
         states: vec![],
         freed: vec![],
     };
     let mut m = fresh(table3::ctx(fmu));
     let mut sequence: Vec<String> = vec!["fmi3Instantiate".into()];
     let unknown = e.unknown_vr();
+    // The FMU with its arrays as the structural parameters set so far size them.
+    let mut sized = fmu.clone();
+    let mut sized_for = BTreeMap::new();
     for n in 0..options.fuzz_calls {
         if rng.chance(0.004) {
             // Now and then a new instance, so that the start of the life cycle is fuzzed often.
@@ -94,7 +160,12 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             m = fresh(table3::ctx(fmu));
             sequence = vec!["fmi3Instantiate".into()];
         }
+        if m.structural != sized_for {
+            sized.fmi3 = Some(e.resized(&m.structural));
+            sized_for = m.structural.clone();
+        }
         report.calls += 1;
+        let ended_before = m.ended;
         let before = if e.fmu_states() && !matches!(m.phase, State::ConfigurationMode | State::ReconfigurationMode) {
             i.blob()
         } else {
@@ -106,7 +177,7 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             let _watch = crate::watchdog::watch(options.call_time_limit, || {
                 format!("{head} seed {seed}, call {n}: … {recent}, (the next call)")
             });
-            one_call(&i, fmu, kind, &mut m, &mut rng, unknown, foreign, options)
+            one_call(&i, &sized, kind, &mut m, &mut rng, unknown, foreign, options)
         };
         sequence.push(format!("{what} → {status:?}"));
         let wrong = match expect {
@@ -137,7 +208,10 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             }
             continue;
         }
-        if !accepted(status) {
+        // After the FMU asked to end the simulation the text leaves further steps
+        // and event calls to it: one that fails may have moved on (a model that
+        // cannot go past its end fails inside the step).
+        if !accepted(status) && !(ended_before && after_end(&what)) {
             if let Some(before) = before {
                 if i.blob().as_ref() != Some(&before) {
                     let recent = sequence.iter().rev().take(16).rev().cloned().collect::<Vec<_>>().join(", ");
@@ -152,6 +226,112 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         unsafe { (o.api.fmi3FreeFMUState)(o.c, &mut foreign) };
     }
     report
+}
+
+/// A call the model leaves to the FMU once it asked to end the simulation
+/// (`what` is the fuzzer's description, which starts with the function's name).
+fn after_end(what: &str) -> bool {
+    [
+        "fmi3DoStep",
+        "fmi3UpdateDiscreteStates",
+        "fmi3EnterEventMode",
+        "fmi3EnterStepMode",
+        "fmi3EnterContinuousTimeMode",
+        "fmi3CompletedIntegratorStep",
+        "fmi3SetTime",
+    ]
+    .iter()
+    .any(|f| what.strip_prefix(f).is_some_and(|rest| rest.is_empty() || rest.starts_with('(')))
+}
+
+/// The verdict on `fmi3DoStep(t, h)` beyond the state's `base`: the arguments
+/// §4.2.1 forbids (`communicationStepSize <= 0` or NaN, a step past
+/// `stopTime`), and those it leaves to the FMU (not from the FMU's time, huge
+/// or tiny steps, a step below the time's resolution); after the FMU asked to
+/// end the simulation, any.
+fn step_verdict(base: Expect, m: &Model, t: f64, h: f64) -> Expect {
+    let past_stop = m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9);
+    let verdict = if h.is_nan() || h <= 0.0 || past_stop {
+        combine(base, Expect::Error)
+    } else if t != m.ctx.time || h > 1e3 || !(t + h).is_finite() || t + h == t || h < 1e-12 {
+        combine(base, Expect::Either)
+    } else {
+        base
+    };
+    if m.ended && verdict == Expect::Ok {
+        Expect::Either
+    } else {
+        verdict
+    }
+}
+
+/// `fmi3ActivateModelPartition` of a random input clock at a time near the
+/// last activation. FMI 3.0.2 §5.2.1 forbids an activation time that is not
+/// finite, before `startTime` or not after the clock's previous activation
+/// ("strictly monotonically increasing"); a triggered clock may tick at any
+/// other time. A periodic clock ticks on its grid and a countdown clock when
+/// the FMU announced it, which the model does not follow: left to the FMU.
+fn activate(i: &Instance3, e: &EditionInfo, m: &mut Model, rng: &mut Rng, base: Expect) -> (String, Expect, Status) {
+    let clocks: Vec<&Var> = e.vars.iter().filter(|v| v.input_clock).collect();
+    let Some(&clock) = rng.pick(&clocks) else {
+        // SAFETY: the instance's pointer.
+        let status = unsafe { (i.api.fmi3ActivateModelPartition)(i.c, 0, m.ctx.time) };
+        return ("fmi3ActivateModelPartition(no input clock)".into(), combine(base, Expect::Error), status);
+    };
+    let last = m.activations.get(&clock.vr).copied();
+    let from = last.unwrap_or(m.ctx.start);
+    let interval = clock.clock.and_then(|c| c.interval).unwrap_or(m.ctx.step);
+    let t = *rng.pick(&[from, from + interval, from + interval * 0.5, from - interval, f64::NAN]).unwrap();
+    let verdict = if !t.is_finite() || t < m.ctx.start || last.is_some_and(|l| t <= l) {
+        combine(base, Expect::Error)
+    } else if clock.clock.is_some_and(|c| c.interval_variability == IntervalVariability::Triggered) {
+        base
+    } else {
+        combine(base, Expect::Either)
+    };
+    // SAFETY: the instance's pointer.
+    let status = unsafe { (i.api.fmi3ActivateModelPartition)(i.c, clock.vr, t) };
+    if accepted(status) {
+        m.activations.insert(clock.vr, t);
+    }
+    (format!("fmi3ActivateModelPartition({}, {t:?})", clock.name), soften_tainted(verdict, m.tainted), status)
+}
+
+fn soften_tainted(x: Expect, tainted: bool) -> Expect {
+    if tainted && x == Expect::Ok {
+        Expect::Either
+    } else {
+        x
+    }
+}
+
+/// The steps of the DefaultExperiment (a hundred without one), and a few
+/// more, at most 500: the length of a run of steps in the fuzzers.
+pub fn run_length(fmu: &FmuInfo) -> usize {
+    let ctx = table3::ctx(fmu);
+    let stop = fmu.experiment.map_or(ctx.start + 100.0 * ctx.step, |(_, stop, _)| stop);
+    let steps = ((stop - ctx.start) / ctx.step).ceil();
+    if steps.is_finite() && steps > 0.0 {
+        (steps as usize).saturating_add(5).min(500)
+    } else {
+        100
+    }
+}
+
+/// `fmi3DoStep(t, h)`, and what it does to the model: the time moves to the
+/// importer's grid, or where an early return stopped (§4.2.1:
+/// `lastSuccessfulTime`); a request to end the simulation is kept.
+fn step(i: &Instance3, m: &mut Model, t: f64, h: f64) -> Status {
+    let (status, event, terminate, early, last) = i.do_step(t, h);
+    if accepted(status) {
+        m.ctx.time = if early && last.is_finite() { last } else { t + h };
+        m.ended |= terminate;
+        // An event to handle (event mode) ends a run of steps.
+        if event {
+            m.burst = 0;
+        }
+    }
+    status
 }
 
 /// Picks and makes one call; returns its description, the model's verdict and the status.
@@ -180,6 +360,22 @@ fn one_call(
     };
     let soften = |x: Expect, tainted: bool| if tainted && x == Expect::Ok { Expect::Either } else { x };
     let a = &i.api;
+    // Now and then a run of legal steps to the end of the experiment, so that
+    // the fuzzer also reaches what lies deep in a simulation (a model that ends
+    // it itself, late events).
+    if kind.is_co_simulation() && s == State::StepMode {
+        if m.burst == 0 && rng.chance(0.01) {
+            m.burst = run_length(fmu);
+        }
+        if m.burst > 0 {
+            m.burst -= 1;
+            let (t, h) = (m.ctx.time, m.ctx.step);
+            let verdict = soften(step_verdict(cell(F::DoStep), m, t, h), m.tainted);
+            return (format!("fmi3DoStep({t:?}, {h:?}) (a run of steps)"), verdict, step(i, m, t, h));
+        }
+    } else {
+        m.burst = 0;
+    }
     let choice = rng.below(100);
     // Values: get and set with random variables and arguments.
     if choice < 35 {
@@ -271,6 +467,18 @@ fn one_call(
             if accepted(status) && odd {
                 m.tainted = true;
             }
+            if accepted(status) {
+                // The structural parameters among them now size the arrays.
+                let mut at = 0;
+                for v in &chosen {
+                    if v.causality == fmukit::Causality::StructuralParameter {
+                        if let Some(Val::Int(x)) = values.get(at) {
+                            m.structural.insert(v.vr, u64::try_from(*x).unwrap_or(u64::MAX));
+                        }
+                    }
+                    at += v.n;
+                }
+            }
             let names: Vec<&str> = chosen.iter().map(|v| v.name.as_str()).collect();
             return (format!("{}({names:?} = {values:?}{note})", f.name()), soften(verdict, false), status);
         }
@@ -296,32 +504,29 @@ fn one_call(
                     if accepted(status) && !h.is_null() {
                         // The allocator may hand out a freed handle's address again.
                         m.freed.retain(|f| *f != h);
-                        m.states.push((h, m.phase, m.ctx.time, m.stop));
+                        let saved = m.saved();
+                        m.states.push((h, saved));
                     }
                     return ("fmi3GetFMUState".into(), soften(f_allowed, false), status);
                 }
                 1 if !m.states.is_empty() => {
                     let k = rng.below(m.states.len());
-                    let (h, phase, time, stop) = m.states[k];
+                    let (h, saved) = m.states[k].clone();
                     let status = (a.fmi3SetFMUState)(i.c, h);
                     if accepted(status) {
-                        m.phase = phase;
-                        m.ctx.time = time;
-                        m.stop = stop;
-                        // The last event before that state is not known here.
-                        m.last_event = f64::NEG_INFINITY;
+                        m.restore(&saved);
                     }
-                    return (format!("fmi3SetFMUState(a state taken in {phase:?})"), f_allowed, status);
+                    return (format!("fmi3SetFMUState(a state taken in {:?})", saved.phase), f_allowed, status);
                 }
                 2 if !m.states.is_empty() => {
                     let k = rng.below(m.states.len());
-                    let (mut h, _, _, _) = m.states.remove(k);
+                    let (mut h, saved) = m.states.remove(k);
                     let freed = h;
                     let status = (a.fmi3FreeFMUState)(i.c, &mut h);
                     if accepted(status) {
                         m.freed.push(freed);
                     } else {
-                        m.states.push((freed, State::Instantiated, 0.0, None));
+                        m.states.push((freed, saved));
                     }
                     return ("fmi3FreeFMUState".into(), f_allowed, status);
                 }
@@ -352,7 +557,7 @@ fn one_call(
                 _ if !m.states.is_empty() => {
                     // Serialize a state and read it back, intact or damaged.
                     let k = rng.below(m.states.len());
-                    let (h, phase, time, stop) = m.states[k];
+                    let (h, saved) = m.states[k].clone();
                     let mut size = 0;
                     let s1 = (a.fmi3SerializedFMUStateSize)(i.c, h, &mut size);
                     let mut bytes = vec![0u8; size];
@@ -385,7 +590,7 @@ fn one_call(
                         // A damaged blob that is accepted may carry anything: treat its state as unknown.
                         m.freed.retain(|f| *f != h2);
                         if what == "intact" {
-                            m.states.push((h2, phase, time, stop));
+                            m.states.push((h2, saved));
                         } else {
                             let mut h2 = h2;
                             (a.fmi3FreeFMUState)(i.c, &mut h2);
@@ -425,19 +630,12 @@ fn one_call(
                     if rng.chance(0.05) {
                         h = f64::INFINITY;
                     }
-                    let mut verdict = cell(F::DoStep);
-                    let past_stop = m.stop.is_some_and(|stop| t + h > stop * (1.0 + 1e-9) + 1e-9);
-                    if h.is_nan() || h <= 0.0 || past_stop {
-                        verdict = combine(verdict, Expect::Error);
-                    } else if t != t0 || h > 1e3 || !(t + h).is_finite() || t + h == t || h < 1e-12 {
-                        verdict = combine(verdict, Expect::Either);
-                    }
-                    let (status, _event, _terminate, early, last) = i.do_step(t, h);
-                    if accepted(status) {
-                        // The importer's grid, or where an early return stopped (§4.2.1).
-                        m.ctx.time = if early && last.is_finite() { last } else { t + h };
-                    }
+                    let verdict = step_verdict(cell(F::DoStep), m, t, h);
+                    let status = step(i, m, t, h);
                     return (format!("fmi3DoStep({t:?}, {h:?})"), soften(verdict, m.tainted), status);
+                }
+                0 | 1 if kind == Kind::Fmi3ScheduledExecution => {
+                    return activate(i, e, m, rng, cell(F::ActivateModelPartition));
                 }
                 0 | 1 if kind == Kind::Fmi3ModelExchange => {
                     let t = *rng
@@ -531,6 +729,7 @@ fn one_call(
             m.ctx.time = start;
             m.last_event = start;
             m.stop = stop_defined.then_some(stop);
+            m.ended = false;
             if m.stop.is_none() && start.abs() > 1e100 {
                 // Far from zero a step of the experiment's size is below the time's resolution.
                 m.tainted = true;
@@ -564,23 +763,78 @@ fn one_call(
     if f == F::SetTime && m.ctx.time < m.last_event {
         verdict = combine(verdict, Expect::Error);
     }
+    if matches!(
+        f,
+        F::DoStep
+            | F::UpdateDiscreteStates
+            | F::EnterEventMode
+            | F::EnterStepMode
+            | F::EnterContinuousTimeMode
+            | F::CompletedIntegratorStep
+            | F::SetTime
+    ) {
+        verdict = soften(verdict, m.ended);
+    }
+    // The calls whose results the model follows (an early return's time, a request to end).
+    match f {
+        F::DoStep => {
+            let (t, h) = (m.ctx.time, m.ctx.step);
+            let verdict = soften(step_verdict(verdict, m, t, h), m.tainted);
+            return (f.name(), verdict, step(i, m, t, h));
+        }
+        F::ActivateModelPartition => return activate(i, e, m, rng, verdict),
+        F::UpdateDiscreteStates => {
+            let (status, _, terminate, _) = i.update_discrete_states();
+            m.ended |= accepted(status) && terminate;
+            return (f.name(), verdict, status);
+        }
+        F::CompletedIntegratorStep => {
+            let (mut enter, mut terminate) = (0u8, 0u8);
+            // SAFETY: the instance's pointer and locals.
+            let status = unsafe { (a.fmi3CompletedIntegratorStep)(i.c, 1, &mut enter, &mut terminate) };
+            m.ended |= accepted(status) && terminate != 0;
+            return (f.name(), verdict, status);
+        }
+        _ => {}
+    }
     let status = table3::call(i, e, kind, f, s, &m.ctx);
+    if let (true, Some((ty, true))) = (accepted(status), f.value_type()) {
+        // table3::call set the first variable of the type settable here to its legal
+        // value: a structural parameter so set sizes the arrays again.
+        if let Some(v) = e.vars.iter().find(|v| v.ty == ty && may_set(kind, s, v) == Expect::Ok) {
+            if let (fmukit::Causality::StructuralParameter, Some(Val::Int(x))) = (v.causality, legal_values(v).first())
+            {
+                m.structural.insert(v.vr, u64::try_from(*x).unwrap_or(u64::MAX));
+            }
+        }
+    }
     if accepted(status) {
         m.phase = after(f, kind, s);
         match f {
             F::Reset => {
                 m.tainted = false;
+                m.ended = false;
                 m.ctx = table3::ctx(fmu);
                 m.stop = None;
+                m.structural.clear();
+                m.activations.clear();
             }
             F::DoStep => m.ctx.time += m.ctx.step,
             F::EnterEventMode => m.last_event = m.ctx.time,
+            // table3::call entered at the model's start time (after
+            // fmi3SetFMUState to a state taken in Instantiated, the state's), without a stop time.
             F::EnterInitializationMode => {
-                m.ctx.start = table3::ctx(fmu).start;
                 m.ctx.time = m.ctx.start;
                 m.last_event = m.ctx.start;
                 m.stop = None;
+                m.ended = false;
+                if m.ctx.start.abs() > 1e100 {
+                    m.tainted = true;
+                }
             }
+            F::EnterConfigurationMode if s != State::Instantiated => m.reconfigured_from = s,
+            // fmi3ExitConfigurationMode "returns back" (FMI 3.0.2 §2.3.7) where the reconfiguration began.
+            F::ExitConfigurationMode if s == State::ReconfigurationMode => m.phase = m.reconfigured_from,
             _ => {}
         }
     }
@@ -642,5 +896,19 @@ fn null_get(i: &Instance3, ty: Ty, vrs: &[u32], n: usize) -> Status {
             Ty::Bin => (a.fmi3GetBinary)(c, p, nv, null_mut(), null_mut(), n),
             Ty::Clock => (a.fmi3GetClock)(c, p, nv, null_mut()),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn after_the_end_only_step_and_event_calls_are_left_open() {
+        assert!(after_end("fmi3DoStep(8.8, 0.2) (a run of steps)"));
+        assert!(after_end("fmi3UpdateDiscreteStates"));
+        assert!(!after_end("fmi3DoStepX"));
+        assert!(!after_end("fmi3GetFloat64([\"x\"], nValues = 1)"));
+        assert!(!after_end("fmi3Terminate"));
     }
 }

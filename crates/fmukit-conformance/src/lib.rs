@@ -40,6 +40,13 @@
 //! 5. **FMI 2.0 against FMI 3.0** ([`runs`]): the same Co-Simulation run in
 //!    both editions gives the same values of every shared variable.
 //!
+//! The model of the state machine follows what the FMU reports: the arrays
+//! its structural parameters size, the input clocks' activations, and a
+//! model that ends the simulation itself (FMI 2.0 stepFailed, FMI 3.0
+//! `terminateSimulation`: the runs end there). An FMU with resources has them
+//! unpacked into a temporary directory whose location every instance is
+//! given, as an importer unpacks the `.fmu` ([`describe::Resources`]).
+//!
 //! Where an FMU deliberately answers otherwise than the standard, list the
 //! cell in [`Options::deviations`] with the section that allows it: the
 //! harness then expects the FMU's answer there and prints the list.
@@ -108,7 +115,9 @@ impl fmt::Display for Kind {
 }
 
 /// The states of the standard's state machines that the harness reaches.
-/// FMI 2.0 Co-Simulation's `stepComplete` is [`State::StepMode`].
+/// FMI 2.0 Co-Simulation's `stepComplete` is [`State::StepMode`], its
+/// `stepFailed` (after `fmi2DoStep` returned `fmi2Discard`, FMI 2.0.5 §4.2.4)
+/// is [`State::StepFailed`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum State {
     Instantiated,
@@ -117,6 +126,9 @@ pub enum State {
     EventMode,
     ContinuousTimeMode,
     StepMode,
+    /// FMI 2.0 Co-Simulation: `fmi2DoStep` returned `fmi2Discard` (the fuzzer
+    /// and the runs reach it when a model ends the simulation itself).
+    StepFailed,
     ClockActivationMode,
     ReconfigurationMode,
     Terminated,

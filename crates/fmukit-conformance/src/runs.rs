@@ -14,6 +14,7 @@
 use crate::describe::{FmuInfo, Ty, Val};
 use crate::ffi::{accepted, Instance2, Instance3, Make3};
 use crate::{Options, Report};
+use fmukit::Status;
 use std::collections::BTreeMap;
 
 /// Every variable's values (by element name) after each step.
@@ -46,7 +47,12 @@ pub fn run2(api: fmukit::abi::fmi2::Api, fmu: &FmuInfo, options: &Options) -> Re
     for k in 0..n {
         let t = start + k as f64 * h;
         // SAFETY: the instance's pointer.
-        if !accepted(unsafe { (a.fmi2DoStep)(i.c, t, h, 1) }) {
+        let status = unsafe { (a.fmi2DoStep)(i.c, t, h, 1) };
+        // A model that ends the simulation itself: fmi2Discard, then
+        // fmi2GetBooleanStatus(fmi2Terminated) is true (FMI 2.0.5 §4.2.3); the
+        // values at the end are read (the column stepFailed, condition 8, §4.2.4).
+        let ended = status == Status::Discard && terminated(&i);
+        if !accepted(status) && !ended {
             return Err(fail(&format!("fmi2DoStep({t}, {h})")));
         }
         let mut values = BTreeMap::new();
@@ -57,8 +63,19 @@ pub fn run2(api: fmukit::abi::fmi2::Api, fmu: &FmuInfo, options: &Options) -> Re
             }
         }
         trace.push(values);
+        if ended {
+            break;
+        }
     }
     Ok(trace)
+}
+
+/// `fmi2GetBooleanStatus(fmi2Terminated)` after an `fmi2Discard`.
+fn terminated(i: &Instance2) -> bool {
+    let mut value = 0;
+    // SAFETY: the instance's pointer and a local.
+    let status = unsafe { (i.api.fmi2GetBooleanStatus)(i.c, fmukit::abi::fmi2::types::FMI2_TERMINATED, &mut value) };
+    accepted(status) && value != 0
 }
 
 /// The FMI 3.0 Co-Simulation run (eventModeUsed = false).
@@ -78,8 +95,9 @@ pub fn run3(api: fmukit::abi::fmi3::Api, fmu: &FmuInfo, options: &Options) -> Re
     let mut trace = Vec::with_capacity(n);
     for k in 0..n {
         let t = start + k as f64 * h;
-        if !accepted(i.do_step(t, h).0) {
-            return Err(format!("fmi3DoStep({t}, {h}) failed"));
+        let (status, _, ended, _, _) = i.do_step(t, h);
+        if !accepted(status) {
+            return Err(format!("fmi3DoStep({t}, {h}) failed: {}", i.last_message()));
         }
         let mut values = BTreeMap::new();
         for v in e.vars.iter().filter(|v| v.ty != Ty::Clock) {
@@ -91,6 +109,10 @@ pub fn run3(api: fmukit::abi::fmi3::Api, fmu: &FmuInfo, options: &Options) -> Re
             }
         }
         trace.push(values);
+        // "terminateSimulation = fmi3True: the FMU requests to stop the simulation" (FMI 3.0.2 §4.2.1).
+        if ended {
+            break;
+        }
     }
     Ok(trace)
 }

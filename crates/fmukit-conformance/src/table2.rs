@@ -79,6 +79,33 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
     };
     let legal = |states: &[State]| (if states.contains(&s) { Ok } else { Error }, table);
     let interface = if me { e.model_exchange.as_ref() } else { e.co_simulation.as_ref() };
+    if s == StepFailed {
+        // The column stepFailed: fmi2Get* (condition 8), the FMU-state functions,
+        // the derivatives (8), the status functions, fmi2Terminate and fmi2Reset.
+        let listed = matches!(
+            f,
+            SetDebugLogging
+                | Terminate
+                | Reset
+                | GetFMUstate
+                | SetFMUstate
+                | FreeFMUstate
+                | SerializedFMUstateSize
+                | SerializeFMUstate
+                | DeSerializeFMUstate
+                | GetDirectionalDerivative
+                | GetRealOutputDerivatives
+                | GetStatus
+                | GetRealStatus
+                | GetIntegerStatus
+                | GetBooleanStatus
+                | GetStringStatus
+        ) || matches!(f.value_type(), Some((_, false)));
+        if !listed {
+            return (Error, "FMI 2.0.5 §4.2.4: not in the column stepFailed (fmi2DoStep returned fmi2Discard)");
+        }
+        return standard(f, kind, StepMode, e);
+    }
     if let Some((ty, set)) = f.value_type() {
         return match (set, me) {
             (false, true) => legal(&[InitializationMode, EventMode, ContinuousTimeMode, Terminated]),
@@ -94,6 +121,11 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
         ExitInitializationMode => legal(&[InitializationMode]),
         Terminate if me => legal(&[EventMode, ContinuousTimeMode]),
         Terminate => legal(&[StepMode]),
+        // The harness frees what fmi2GetFMUstate gave: NULL when it was refused.
+        FreeFMUstate if !e.fmu_states() => (
+            Either,
+            "FMI 2.0.5 §2.1.8: the FMU-state functions are \"only supported by the FMU\" with canGetAndSetFMUstate, but \"if a null pointer is provided, the call is ignored\": the answer to fmi2FreeFMUstate(NULL) is left open",
+        ),
         GetFMUstate | SetFMUstate | FreeFMUstate | SerializedFMUstateSize | SerializeFMUstate | DeSerializeFMUstate => {
             if e.fmu_states() {
                 (Ok, table)
@@ -583,5 +615,54 @@ fn reset_cell(api: Api, fmu: &FmuInfo, kind: Kind, s: State, head: &str, report:
                 v.start
             ));
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// FMI 2.0.5 §4.2.4, the column stepFailed.
+    #[test]
+    fn step_failed_allows_its_column_only() {
+        let mut e = EditionInfo {
+            xml: String::new(),
+            identity: String::new(),
+            vars: vec![],
+            co_simulation: None,
+            model_exchange: None,
+            scheduled_execution: None,
+            nx: 0,
+            nz: 0,
+            resource_location: None,
+        };
+        let cs = Kind::Fmi2CoSimulation;
+        let cell = |f: F, e: &EditionInfo| standard(f, cs, State::StepFailed, e).0;
+        for f in [
+            F::DoStep,
+            F::SetReal,
+            F::SetInteger,
+            F::SetBoolean,
+            F::SetString,
+            F::SetRealInputDerivatives,
+            F::CancelStep,
+        ] {
+            assert_eq!(cell(f, &e), Expect::Error, "{f:?}");
+        }
+        for f in [F::GetReal, F::GetString, F::Terminate, F::Reset, F::GetStatus, F::GetRealStatus, F::GetBooleanStatus]
+        {
+            assert_eq!(cell(f, &e), Expect::Ok, "{f:?}");
+        }
+        // The FMU-state functions follow the capability flags.
+        assert_eq!(cell(F::GetFMUstate, &e), Expect::Error);
+        assert_eq!(cell(F::FreeFMUstate, &e), Expect::Either, "fmi2FreeFMUstate(NULL) is ignored");
+        e.co_simulation = Some(crate::describe::Attributes(
+            [("canGetAndSetFMUstate", "true"), ("canSerializeFMUstate", "true")]
+                .into_iter()
+                .map(|(k, v)| (k.to_string(), v.to_string()))
+                .collect(),
+        ));
+        assert_eq!(cell(F::GetFMUstate, &e), Expect::Ok);
+        assert_eq!(cell(F::FreeFMUstate, &e), Expect::Ok);
     }
 }

@@ -20,7 +20,7 @@ use crate::describe::{EditionInfo, FmuInfo, Ty, Val, Var};
 use crate::ffi::{accepted, Instance3, Make3};
 use crate::{Kind, Options, Report, State};
 use fmukit::abi::fmi3::Api;
-use fmukit::{Causality, Initial, Status, Variability};
+use fmukit::{Causality, Initial, IntervalVariability, Status, Variability};
 use std::ptr::{null, null_mut};
 
 macro_rules! functions {
@@ -106,7 +106,6 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
     let events = kind == Kind::Fmi3CoSimulationEventMode;
     let se = kind == Kind::Fmi3ScheduledExecution;
     let legal = |states: &[State], why: &'static str| (if states.contains(&s) { Ok } else { Error }, why);
-    let clocks = e.vars.iter().any(|v| v.ty == Ty::Clock);
     let interface = if me {
         e.model_exchange.as_ref()
     } else if se {
@@ -117,13 +116,11 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
     let capability = |name: &str| interface.is_some_and(|a| a.flag(name));
     if let Some((ty, set)) = f.value_type() {
         if ty == Ty::Clock {
-            // §2.3.5 Event Mode lists fmi3GetClock and fmi3SetClock (input clocks); §5.2.1
-            // Clock Activation Mode lists fmi3GetClock (output clocks).
+            // §2.3.5 Event Mode lists fmi3GetClock and fmi3SetClock (input clocks); §5.2.2
+            // Clock Update Mode lists fmi3GetClock (output clocks; see `clock_rule` for
+            // Clock Activation Mode).
             let listed: &[State] = if set { &[EventMode] } else { &[EventMode, ClockActivationMode] };
-            return match legal(listed, "FMI 3.0.2 §2.3.5, §5.2.1: fmi3GetClock in Event Mode and Clock Activation Mode, fmi3SetClock in Event Mode") {
-                (Ok, why) if !clocks => (Either, why),
-                other => other,
-            };
+            return clock_cell(f, kind, s, e, legal(listed, "FMI 3.0.2 §2.3.5, §5.2.2: fmi3GetClock in Event Mode (and Clock Update Mode), fmi3SetClock in Event Mode"));
         }
         return if set {
             legal(
@@ -139,6 +136,10 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
     }
     match f {
         SetDebugLogging | Reset => (Ok, "FMI 3.0.2 §2.3.1: super state FMU State Settable (every state) lists fmi3SetDebugLogging and fmi3Reset"),
+        // The harness frees what fmi3GetFMUState gave: NULL when it was refused.
+        FreeFMUState if !e.fmu_states() => {
+            (Either, "FMI 3.0.2 §2.2.10: the FMU-state functions \"may be called only if canGetAndSetFMUState\", but \"if a NULL pointer is provided, the call is ignored\": the answer to fmi3FreeFMUState(NULL) is left open")
+        }
         GetFMUState | SetFMUState | FreeFMUState | SerializedFMUStateSize | SerializeFMUState | DeserializeFMUState => {
             if !e.fmu_states() {
                 (Error, "FMI 3.0.2 §2.2.10: canGetAndSetFMUState / canSerializeFMUState are false: the FMU offers no FMU states")
@@ -156,11 +157,18 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
         EnterEventMode if events => legal(&[StepMode], "FMI 3.0.2 §4.2.1: Step Mode lists fmi3EnterEventMode"),
         EnterEventMode => (Error, "FMI 3.0.2 §4.2.1: fmi3EnterEventMode must not be called if eventModeUsed = false; Scheduled Execution has no Event Mode (§2.3.5)"),
         GetIntervalDecimal | GetIntervalFraction => {
-            clock_function(legal(&[InitializationMode, EventMode, ClockActivationMode], "FMI 3.0.2 §2.3.3, §2.3.5, §5.2.1 list fmi3GetInterval*"), clocks)
+            clock_cell(f, kind, s, e, legal(&[InitializationMode, EventMode, ClockActivationMode], "FMI 3.0.2 §2.3.3, §2.3.5, §5.2.1 list fmi3GetInterval*"))
         }
-        GetShiftDecimal | GetShiftFraction => clock_function(legal(&[InitializationMode], "FMI 3.0.2 §2.3.3 lists fmi3GetShift*"), clocks),
+        GetShiftDecimal | GetShiftFraction => clock_cell(f, kind, s, e, legal(&[InitializationMode], "FMI 3.0.2 §2.3.3 lists fmi3GetShift*")),
+        // The table "Overview of Clock types" (§2.2.8) adds Event and Clock Activation
+        // Mode for tunable clocks with intervalDecimal.
+        SetIntervalDecimal | SetIntervalFraction
+            if e.vars.iter().any(|v| v.clock.is_some_and(|c| c.interval_variability == IntervalVariability::Tunable && c.interval.is_some())) =>
+        {
+            clock_cell(f, kind, s, e, legal(&[InitializationMode, EventMode, ClockActivationMode], "FMI 3.0.2 §2.3.3 and §2.2.8 (tunable clocks) list fmi3SetInterval*"))
+        }
         SetIntervalDecimal | SetIntervalFraction | SetShiftDecimal | SetShiftFraction => {
-            clock_function(legal(&[InitializationMode], "FMI 3.0.2 §2.3.3 lists fmi3SetInterval* and fmi3SetShift*"), clocks)
+            clock_cell(f, kind, s, e, legal(&[InitializationMode], "FMI 3.0.2 §2.3.3 lists fmi3SetInterval* and fmi3SetShift*"))
         }
         EnterConfigurationMode if !e.has_structural_parameters() => {
             (Error, "FMI 3.0.2 §2.3.2: fmi3EnterConfigurationMode must not be called if the FMU contains no structural parameter")
@@ -227,10 +235,85 @@ pub fn standard(f: F, kind: Kind, s: State, e: &EditionInfo) -> (Expect, &'stati
     }
 }
 
-fn clock_function(cell: (Expect, &'static str), clocks: bool) -> (Expect, &'static str) {
-    match cell {
-        (Expect::Ok, why) if !clocks => (Expect::Either, why),
-        other => other,
+/// A clock function's cell where the state lists it: legal if a clock of the
+/// FMU is one it may be called for there ([`clock_rule`]; the call then uses
+/// that clock), otherwise left open (a call without such a clock names none).
+fn clock_cell(f: F, kind: Kind, s: State, e: &EditionInfo, cell: (Expect, &'static str)) -> (Expect, &'static str) {
+    if cell.0 != Expect::Ok {
+        return cell;
+    }
+    match clock_for(f, kind, s, e) {
+        Some((_, Expect::Ok)) => cell,
+        Some((_, _)) => (
+            Expect::Either,
+            "FMI 3.0.2 §2.2.8 (table \"Overview of Clock types\"), §5.2.2: for this FMU's clocks the text makes this call depend on what the harness does not follow (a clock's tick, Clock Update Mode)",
+        ),
+        None => (
+            Expect::Either,
+            "FMI 3.0.2 §2.2.8 (table \"Overview of Clock types\"): no clock of this FMU is one this function may be called for here",
+        ),
+    }
+}
+
+/// The clock `f` is called for in `s`: the first for which [`clock_rule`]
+/// says Ok, else the first it leaves open; None if every clock is excluded.
+pub fn clock_for(f: F, kind: Kind, s: State, e: &EditionInfo) -> Option<(&Var, Expect)> {
+    let rules: Vec<(&Var, Expect)> =
+        e.vars.iter().filter(|v| v.ty == Ty::Clock).map(|v| (v, clock_rule(f, kind, s, v))).collect();
+    rules.iter().find(|(_, x)| *x == Expect::Ok).or_else(|| rules.iter().find(|(_, x)| *x == Expect::Either)).copied()
+}
+
+/// Whether the clock function `f` may be called for `clock` in `s`, by FMI
+/// 3.0.2 §2.2.8 (table "Overview of Clock types": which calls each kind of
+/// clock takes, and in which state), §2.4.4 (`supportsFraction`, which fmukit's
+/// clocks never declare: no fraction function), §2.3.5 and §5.2.1/§5.2.2.
+///
+/// Left open (Either): a `changing` clock's interval in Event and Clock
+/// Activation Mode ("if and only if this Clock ticked", which the harness does
+/// not follow); in Scheduled Execution a countdown clock's interval and an
+/// output clock's tick after an activation (§5.2.2 lists them in Clock Update
+/// Mode, which an FMU enters by calling `fmi3ClockUpdateCallback`; the harness
+/// passes none, and the text does not say how an FMU then reports them);
+/// `fmi3SetShift*`, for which the table names no kind of clock.
+pub fn clock_rule(f: F, kind: Kind, s: State, clock: &Var) -> Expect {
+    use Expect::*;
+    use IntervalVariability::*;
+    use State::*;
+    use F::*;
+    let Some(a) = clock.clock else { return Error };
+    let yes = |b: bool| if b { Ok } else { Error };
+    let se = kind == Kind::Fmi3ScheduledExecution;
+    let interval_defined = a.interval.is_some();
+    match f {
+        SetClock => yes(clock.input_clock && s == EventMode && !se),
+        GetClock => match (clock.causality, s) {
+            (Causality::Output | Causality::Local, EventMode) => Ok,
+            (Causality::Output, ClockActivationMode) => Either,
+            _ => Error,
+        },
+        GetIntervalFraction | GetShiftFraction | SetIntervalFraction | SetShiftFraction => Error,
+        GetIntervalDecimal => match (a.interval_variability, s) {
+            (Constant, InitializationMode) => Ok,
+            (Fixed, InitializationMode) => yes(!interval_defined),
+            (Tunable, InitializationMode | EventMode | ClockActivationMode) => yes(!interval_defined),
+            (Changing, InitializationMode) => Ok,
+            (Changing, EventMode | ClockActivationMode) => Either,
+            (Countdown, InitializationMode | EventMode) => Ok,
+            (Countdown, ClockActivationMode) => Either,
+            _ => Error,
+        },
+        GetShiftDecimal => match (a.interval_variability, s) {
+            (Constant, InitializationMode) => Ok,
+            (Fixed | Tunable, InitializationMode) => yes(!interval_defined),
+            _ => Error,
+        },
+        SetIntervalDecimal => match (a.interval_variability, s) {
+            (Fixed, InitializationMode) => yes(interval_defined),
+            (Tunable, InitializationMode | EventMode | ClockActivationMode) => yes(interval_defined),
+            _ => Error,
+        },
+        SetShiftDecimal => Either,
+        _ => Error,
     }
 }
 
@@ -266,7 +349,8 @@ pub fn may_set(_kind: Kind, s: State, v: &Var) -> Expect {
         ClockActivationMode => Error,
         // §2.3.7: tunable structural parameters.
         ReconfigurationMode => yes(structural && v.tunable()),
-        Terminated => Error,
+        // Terminated; stepFailed is FMI 2.0's.
+        Terminated | StepFailed => Error,
     }
 }
 
@@ -413,6 +497,7 @@ pub fn probe(i: &Instance3, kind: Kind, s: State, c: &Ctx) -> bool {
                 accepted((a.fmi3GetFloat64)(i.c, null(), 0, null_mut(), 0))
                     && !accepted((a.fmi3SetFloat64)(i.c, null(), 0, null(), 0))
             }
+            State::StepFailed => false,
         }
     }
 }
@@ -435,10 +520,12 @@ pub fn after(f: F, kind: Kind, s: State) -> State {
         F::EnterConfigurationMode if s == Instantiated => ConfigurationMode,
         F::EnterConfigurationMode => ReconfigurationMode,
         F::ExitConfigurationMode if s == ConfigurationMode => Instantiated,
-        // Reconfiguration returns where it came from (the harness enters it from the running state).
+        // "fmi3ExitConfigurationMode returns back to Event Mode (ME), Step Mode (CS) or
+        // Clock Activation Mode (SE)" (FMI 3.0.2 §2.3.7): where [`reach`] enters
+        // Reconfiguration Mode from (the fuzzer follows where it entered).
         F::ExitConfigurationMode => match kind {
-            Kind::Fmi3ModelExchange | Kind::Fmi3CoSimulationEventMode => EventMode,
-            Kind::Fmi3CoSimulation => StepMode,
+            Kind::Fmi3ModelExchange => EventMode,
+            Kind::Fmi3CoSimulation | Kind::Fmi3CoSimulationEventMode => StepMode,
             _ => ClockActivationMode,
         },
         _ => s,
@@ -493,13 +580,9 @@ pub fn call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
     let nx = e.nx;
     if let Some((ty, set)) = f.value_type() {
         if ty == Ty::Clock {
-            let clock = e.vars.iter().find(|v| v.ty == Ty::Clock && (!set || v.input_clock));
-            let vrs: Vec<u32> = clock.map(|v| vec![v.vr]).unwrap_or_default();
-            return if set {
-                i.set(ty, &vrs, &vec![Val::Bool(false); vrs.len()])
-            } else {
-                i.get(ty, &vrs, vrs.len()).0
-            };
+            let vrs: Vec<u32> = clock_for(f, kind, s, e).map(|(v, _)| vec![v.vr]).unwrap_or_default();
+            // Active: only a clock with canBeDeactivated may be set inactive (FMI 3.0.2 §2.3.5).
+            return if set { i.set(ty, &vrs, &vec![Val::Bool(true); vrs.len()]) } else { i.get(ty, &vrs, vrs.len()).0 };
         }
         if set {
             let v = e.vars.iter().find(|v| v.ty == ty && may_set(kind, s, v) == Expect::Ok);
@@ -596,14 +679,8 @@ pub fn call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
             }
             EnterConfigurationMode => (a.fmi3EnterConfigurationMode)(i.c),
             ExitConfigurationMode => (a.fmi3ExitConfigurationMode)(i.c),
-            GetIntervalDecimal => (a.fmi3GetIntervalDecimal)(i.c, null(), 0, null_mut(), null_mut()),
-            GetIntervalFraction => (a.fmi3GetIntervalFraction)(i.c, null(), 0, null_mut(), null_mut(), null_mut()),
-            GetShiftDecimal => (a.fmi3GetShiftDecimal)(i.c, null(), 0, null_mut()),
-            GetShiftFraction => (a.fmi3GetShiftFraction)(i.c, null(), 0, null_mut(), null_mut()),
-            SetIntervalDecimal => (a.fmi3SetIntervalDecimal)(i.c, null(), 0, null()),
-            SetIntervalFraction => (a.fmi3SetIntervalFraction)(i.c, null(), 0, null(), null()),
-            SetShiftDecimal => (a.fmi3SetShiftDecimal)(i.c, null(), 0, null()),
-            SetShiftFraction => (a.fmi3SetShiftFraction)(i.c, null(), 0, null(), null()),
+            GetIntervalDecimal | GetIntervalFraction | GetShiftDecimal | GetShiftFraction | SetIntervalDecimal
+            | SetIntervalFraction | SetShiftDecimal | SetShiftFraction => clock_call(i, e, kind, f, s),
             EvaluateDiscreteStates => (a.fmi3EvaluateDiscreteStates)(i.c),
             UpdateDiscreteStates => i.update_discrete_states().0,
             EnterContinuousTimeMode => (a.fmi3EnterContinuousTimeMode)(i.c),
@@ -646,6 +723,39 @@ pub fn call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State, c: &Ctx)
                 (a.fmi3ActivateModelPartition)(i.c, clock, c.time)
             }
             _ => unreachable!("{f:?}"),
+        }
+    }
+}
+
+/// A clock function called for the clock [`clock_for`] picks (none: no value references).
+fn clock_call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State) -> Status {
+    use F::*;
+    let a = &i.api;
+    let clock = clock_for(f, kind, s, e).map(|(v, _)| v);
+    let vrs: Vec<u32> = clock.map(|v| vec![v.vr]).unwrap_or_default();
+    let n = vrs.len();
+    let (vr, interval) = (vrs.as_ptr(), clock.and_then(|v| v.clock).and_then(|c| c.interval).unwrap_or(1.0));
+    let (mut reals, mut counters, mut resolutions, mut qualifiers) =
+        (vec![0.0; n], vec![0u64; n], vec![1u64; n], vec![0i32; n]);
+    let (intervals, shifts) = (vec![interval; n], vec![0.0; n]);
+    // SAFETY: the instance's pointer; every array has `n` elements.
+    unsafe {
+        match f {
+            GetIntervalDecimal => (a.fmi3GetIntervalDecimal)(i.c, vr, n, reals.as_mut_ptr(), qualifiers.as_mut_ptr()),
+            GetIntervalFraction => (a.fmi3GetIntervalFraction)(
+                i.c,
+                vr,
+                n,
+                counters.as_mut_ptr(),
+                resolutions.as_mut_ptr(),
+                qualifiers.as_mut_ptr(),
+            ),
+            GetShiftDecimal => (a.fmi3GetShiftDecimal)(i.c, vr, n, reals.as_mut_ptr()),
+            GetShiftFraction => (a.fmi3GetShiftFraction)(i.c, vr, n, counters.as_mut_ptr(), resolutions.as_mut_ptr()),
+            SetIntervalDecimal => (a.fmi3SetIntervalDecimal)(i.c, vr, n, intervals.as_ptr()),
+            SetIntervalFraction => (a.fmi3SetIntervalFraction)(i.c, vr, n, counters.as_ptr(), resolutions.as_ptr()),
+            SetShiftDecimal => (a.fmi3SetShiftDecimal)(i.c, vr, n, shifts.as_ptr()),
+            _ => (a.fmi3SetShiftFraction)(i.c, vr, n, counters.as_ptr(), resolutions.as_ptr()),
         }
     }
 }
@@ -857,5 +967,120 @@ fn logging_off(api: Api, fmu: &FmuInfo, kind: Kind, head: &str, report: &mut Rep
             "{head} fmi3Instantiate(loggingOn = false), fmi3ExitInitializationMode → {status:?} and logMessage was called (\"{}\"); FMI 3.0.2 §2.3.1: \"If loggingOn = fmi3False, then any logging is disabled and the logMessage callback function must not be called by the FMU\"",
             i.last_message()
         ));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use fmukit::ClockAttributes;
+
+    fn clock(name: &str, causality: Causality, kind: IntervalVariability, interval: Option<f64>) -> Var {
+        Var {
+            name: name.into(),
+            vr: 1,
+            causality,
+            variability: Variability::Discrete,
+            initial: None,
+            ty: Ty::Clock,
+            start: vec![],
+            n: 1,
+            dims: vec![],
+            dim_refs: vec![],
+            element_vrs: vec![],
+            min: None,
+            max: None,
+            state: false,
+            reinit: false,
+            input_clock: causality == Causality::Input,
+            clock: Some(ClockAttributes {
+                interval_variability: kind,
+                interval,
+                shift: None,
+                priority: None,
+                can_be_deactivated: false,
+            }),
+        }
+    }
+
+    /// The table "Overview of Clock types" (FMI 3.0.2 §2.2.8), row by row.
+    #[test]
+    fn each_kind_of_clock_takes_the_calls_of_its_row() {
+        use Expect::*;
+        use IntervalVariability::*;
+        use State::*;
+        let se = Kind::Fmi3ScheduledExecution;
+        let me = Kind::Fmi3ModelExchange;
+        let constant = clock("c", Causality::Input, Constant, Some(1.0));
+        assert_eq!(clock_rule(F::GetIntervalDecimal, se, InitializationMode, &constant), Ok);
+        assert_eq!(clock_rule(F::GetShiftDecimal, se, InitializationMode, &constant), Ok);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, se, ClockActivationMode, &constant), Error);
+        assert_eq!(clock_rule(F::SetIntervalDecimal, se, InitializationMode, &constant), Error);
+        let fixed = clock("f", Causality::Input, Fixed, Some(1.0));
+        assert_eq!(clock_rule(F::SetIntervalDecimal, se, InitializationMode, &fixed), Ok);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, se, InitializationMode, &fixed), Error);
+        let tunable = clock("t", Causality::Input, Tunable, Some(1.0));
+        assert_eq!(clock_rule(F::SetIntervalDecimal, se, ClockActivationMode, &tunable), Ok);
+        let tunable_open = clock("t", Causality::Input, Tunable, None);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, me, EventMode, &tunable_open), Ok);
+        assert_eq!(clock_rule(F::GetShiftDecimal, se, InitializationMode, &tunable_open), Ok);
+        let changing = clock("ch", Causality::Input, Changing, None);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, me, InitializationMode, &changing), Ok);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, me, EventMode, &changing), Either, "only if it ticked");
+        let countdown = clock("cd", Causality::Input, Countdown, None);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, me, EventMode, &countdown), Ok);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, se, ClockActivationMode, &countdown), Either, "Clock Update Mode");
+        assert_eq!(clock_rule(F::GetShiftDecimal, se, InitializationMode, &countdown), Error);
+        let triggered = clock("tr", Causality::Input, Triggered, None);
+        assert_eq!(clock_rule(F::GetIntervalDecimal, se, InitializationMode, &triggered), Error);
+        assert_eq!(clock_rule(F::SetClock, me, EventMode, &triggered), Ok);
+        assert_eq!(clock_rule(F::SetClock, se, EventMode, &triggered), Error, "§2.2.8.4: not in Scheduled Execution");
+        assert_eq!(clock_rule(F::GetClock, me, EventMode, &triggered), Error, "an input clock is not read");
+        let output = clock("o", Causality::Output, Triggered, None);
+        assert_eq!(clock_rule(F::GetClock, me, EventMode, &output), Ok);
+        assert_eq!(clock_rule(F::GetClock, se, ClockActivationMode, &output), Either, "Clock Update Mode");
+        // No fmukit clock declares supportsFraction; fmi3SetShift* names no kind.
+        assert_eq!(clock_rule(F::GetIntervalFraction, se, InitializationMode, &constant), Error);
+        assert_eq!(clock_rule(F::SetShiftDecimal, se, InitializationMode, &constant), Either);
+    }
+
+    #[test]
+    fn reconfiguration_returns_where_the_interface_runs() {
+        // FMI 3.0.2 §2.3.7: "back to Event Mode (ME), Step Mode (CS) or Clock Activation Mode (SE)".
+        let exit = |kind| after(F::ExitConfigurationMode, kind, State::ReconfigurationMode);
+        assert_eq!(exit(Kind::Fmi3ModelExchange), State::EventMode);
+        assert_eq!(exit(Kind::Fmi3CoSimulation), State::StepMode);
+        assert_eq!(exit(Kind::Fmi3CoSimulationEventMode), State::StepMode);
+        assert_eq!(exit(Kind::Fmi3ScheduledExecution), State::ClockActivationMode);
+        assert_eq!(
+            after(F::ExitConfigurationMode, Kind::Fmi3ModelExchange, State::ConfigurationMode),
+            State::Instantiated
+        );
+    }
+
+    #[test]
+    fn a_clock_function_is_judged_by_the_clocks_the_fmu_has() {
+        let mut e = EditionInfo {
+            xml: String::new(),
+            identity: String::new(),
+            vars: vec![clock("c", Causality::Input, IntervalVariability::Constant, Some(1.0))],
+            co_simulation: None,
+            model_exchange: None,
+            scheduled_execution: None,
+            nx: 0,
+            nz: 0,
+            resource_location: None,
+        };
+        let se = Kind::Fmi3ScheduledExecution;
+        assert_eq!(standard(F::GetShiftDecimal, se, State::InitializationMode, &e).0, Expect::Ok);
+        // Listed in the state, but for no clock of this FMU: left open.
+        assert_eq!(standard(F::SetIntervalDecimal, se, State::InitializationMode, &e).0, Expect::Either);
+        // Not listed in the state at all.
+        assert_eq!(standard(F::GetShiftDecimal, se, State::ClockActivationMode, &e).0, Expect::Error);
+        // FMU states not offered: fmi3FreeFMUState(NULL) is ignored or refused.
+        assert_eq!(standard(F::FreeFMUState, se, State::InitializationMode, &e).0, Expect::Either);
+        assert_eq!(standard(F::GetFMUState, se, State::InitializationMode, &e).0, Expect::Error);
+        e.vars.clear();
+        assert_eq!(standard(F::GetShiftDecimal, se, State::InitializationMode, &e).0, Expect::Either);
     }
 }

@@ -119,6 +119,8 @@ pub trait AnyInstance: Send {
     fn activate_model_partition(&mut self, clock: u32, time: f64) -> CallResult;
     fn intervals(&mut self, vrs: &[u32]) -> CallResult<Vec<(f64, IntervalQualifier)>>;
     fn output_clocks(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>>;
+    /// `fmi3GetShiftDecimal`: the shifts of constant clocks.
+    fn shifts(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>>;
     /// Whether `vrs` are clocks of this FMU (the clock functions' first check).
     fn check_clocks(&self, vrs: &[u32]) -> CallResult;
 
@@ -349,6 +351,9 @@ impl<M: Model, C: Capabilities<M>> AnyInstance for Instance<M, C> {
     }
     fn output_clocks(&mut self, vrs: &[u32]) -> CallResult<Vec<bool>> {
         Instance::output_clocks(self, vrs)
+    }
+    fn shifts(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>> {
+        Instance::shifts(self, vrs)
     }
     fn check_clocks(&self, vrs: &[u32]) -> CallResult {
         vrs.iter().try_for_each(|&vr| self.clock(vr).map(|_| ()))

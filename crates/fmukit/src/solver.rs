@@ -24,7 +24,9 @@
 //! until an event update says otherwise: a step after it takes one internal
 //! step and reports it again — as the Reference FMUs do, whose flag is the
 //! instance's (an importer such as fmpy in event mode steps on after
-//! `fmi3UpdateDiscreteStates` asked to end; the next step ends it).
+//! `fmi3UpdateDiscreteStates` asked to end; the next step ends it). In FMI
+//! 2.0 the `fmi2Discard` that reports it leaves the slave in stepFailed
+//! (FMI 2.0.5 §4.2.4), which refuses further steps.
 //!
 //! A communication step takes internal steps while the next one ends no later
 //! than the communication point (within 1e-5, absolute or relative, the

@@ -1,6 +1,8 @@
 //! Stair ends the run at t = 9 (counter 10), in Co-Simulation of both
-//! editions, and an importer that steps on is told again (the Reference
-//! FMUs' way, fmukit::solver): what fmpy's runs need, checked here without fmpy.
+//! editions: in FMI 3.0 an importer that steps on is told again (the
+//! Reference FMUs' way, fmukit::solver), in FMI 2.0 the slave is then in
+//! stepFailed and refuses further steps (FMI 2.0.5 §4.2.4): what fmpy's runs
+//! need, checked here without fmpy.
 use fmukit::component::AnyInstance;
 use fmukit::logging::Logger;
 use fmukit::{Edition, Interface, Options, Status};
@@ -45,8 +47,11 @@ fn fmi2_step_to_nine_is_discarded_with_the_simulation_ended() {
     assert!(i.simulation_ended(), "fmi2GetBooleanStatus(fmi2Terminated) must be true");
     assert_eq!(i.time(), 45.0 * H, "fmi2LastSuccessfulTime");
     assert_eq!(counter(&mut *i), 10);
-    // Stepping on after it: one internal step, and the request again.
-    assert_eq!(i.do_step(i.time(), H).unwrap_err().status, Status::Discard);
+    // stepFailed (FMI 2.0.5 §4.2.4): no further step, and nothing moves; the values stay readable.
+    let refused = i.do_step(i.time(), H).unwrap_err();
+    assert_eq!(refused.status, Status::Error);
+    assert!(refused.message.contains("stepFailed"), "{}", refused.message);
+    assert_eq!(i.time(), 45.0 * H);
     assert_eq!(counter(&mut *i), 10);
 }
 

@@ -201,6 +201,32 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     }
 }
 
+impl<M: Model, C: Capabilities<M>> Instance<M, C> {
+    /// `fmi3GetShiftDecimal`: the shift of each constant clock, its
+    /// `shiftDecimal` (default 0.0, FMI 3.0.2 §2.4.4), in Initialization Mode:
+    /// the table "Overview of Clock types" (§2.2.8) lists fmi3GetShift there for
+    /// constant clocks. The shift of a fixed or tunable clock without
+    /// `intervalDecimal`, which the model would decide, is not offered (fmukit
+    /// has no model function for it); the other clocks have none to read.
+    pub fn shifts(&mut self, vrs: &[u32]) -> CallResult<Vec<f64>> {
+        self.require("GetShiftDecimal", &[super::Phase::InitializationMode])?;
+        vrs.iter()
+            .map(|&vr| {
+                let clock = self.clock(vr)?;
+                match clock.clock {
+                    Some(ClockAttributes { interval_variability: IntervalVariability::Constant, shift, .. }) => {
+                        Ok(shift.unwrap_or(0.0))
+                    }
+                    _ => Err(CallError::error(format!(
+                        "\"{}\" is not a constant clock: fmukit reads the shift of constant clocks only (FMI 3.0.2 §2.2.8, table \"Overview of Clock types\")",
+                        clock.name
+                    ))),
+                }
+            })
+            .collect()
+    }
+}
+
 /// A model's interval, checked: finite and not negative (FMI 3.0.2 §2.2.8.2:
 /// `T_interval ≥ 0` for aperiodic clocks, `> 0` for periodic ones).
 fn checked_interval<B>(clock: &Variable<B>, interval: f64) -> CallResult<f64> {

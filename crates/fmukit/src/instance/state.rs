@@ -187,7 +187,11 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         }
         let model = C::St::decode(&mut payload)?;
         payload.finish().map_err(|e| CallError::error(e.0))?;
-        if !time.is_finite() || time < start_time {
+        // FMI 3.0.2 §3.2.1: fmi3SetTime refuses a time before startTime, so no
+        // FMI 3.0 state has one. fmi2SetTime does not (FMI 2.0.5 §3.2.2 forbids
+        // going back only over the last fmi2CompletedIntegratorStep or
+        // fmi2EnterEventMode), so an FMI 2.0 state may: it must read back.
+        if !time.is_finite() || (self.options.edition == Edition::Fmi3 && time < start_time) {
             return Err(CallError::error("serialized state is inconsistent: its time precedes its start time"));
         }
         let saved = SavedState { phase, start_time, stop_time, time, solver, activations, model };

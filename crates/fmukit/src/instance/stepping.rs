@@ -41,6 +41,15 @@ fn after_stop_time(end: f64, stop: f64) -> CallError {
 }
 
 #[cold]
+fn in_step_failed(time: f64) -> CallError {
+    CallError::error(format!(
+        "the last fmi2DoStep returned fmi2Discard: the model ended the simulation at t = {time}. The slave is in \
+         stepFailed, where FMI 2.0.5 §4.2.4 allows only fmi2Terminate, fmi2Reset, fmi2Get*, the FMU-state and \
+         status functions"
+    ))
+}
+
+#[cold]
 fn not_current_time(current: f64, now: f64, edition: Edition) -> CallError {
     CallError::error(format!(
         "currentCommunicationPoint = {current} is not the FMU's current time {now} (steps must be consecutive; use {} to go back)",
@@ -97,11 +106,26 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
         })
     }
 
+    /// FMI 2.0 Co-Simulation: after `fmi2DoStep` returned `fmi2Discard`
+    /// because the model ended the simulation, the slave is in stepFailed
+    /// (FMI 2.0.5 §4.2.4), whose column has neither `fmi2DoStep` nor
+    /// `fmi2Set*`: those are refused until `fmi2SetFMUstate`, `fmi2Reset` or
+    /// `fmi2Terminate` (FMI 3.0 has no such state: a request to end is the
+    /// importer's to follow, §4.2.1).
+    #[inline(always)]
+    pub(crate) fn refuse_in_step_failed(&self) -> CallResult {
+        if self.simulation_ended && self.options.edition == Edition::Fmi2 {
+            return Err(in_step_failed(self.time));
+        }
+        Ok(())
+    }
+
     /// Checks a step's arguments and the state. Always inlined: it is the hot
     /// path of both editions' step.
     #[inline(always)]
     fn check_step(&mut self, current: f64, h: f64) -> CallResult {
         self.require("DoStep", allowed::DO_STEP)?;
+        self.refuse_in_step_failed()?;
         if self.options.interface != Interface::CoSimulation {
             return Err(self.wrong_interface("DoStep", Interface::CoSimulation));
         }
@@ -118,7 +142,12 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
             return Err(unrepresentable_step_end(current, h));
         }
         if let Some(stop) = self.stop_time {
-            if end > stop && !crate::slots::same_instant(end, stop) {
+            // Past stopTime by more than the importer's rounding (FMI 3.0.2
+            // §2.3.2: "If the environment tries to compute past stopTime, the
+            // FMU has to return fmi3Error"): the tolerance of
+            // currentCommunicationPoint above, which holds at stopTime = 0 too
+            // (a run from -1 to 0 by 0.01 ends 7.5e-16 after 0).
+            if end > stop && end - stop > TIME_TOLERANCE * (stop.abs() + h) {
                 return Err(after_stop_time(end, stop));
             }
         }

@@ -266,6 +266,12 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     #[inline]
     pub fn get_fmi2<T: Scalar>(&mut self, function: &str, vrs: &[u32], out: &mut [T]) -> CallResult {
         self.require(function, allowed::GET)?;
+        // Every value reference checked before the model reads any (a model's
+        // get may compute and keep what it computed), so that a refused call
+        // changes nothing, as the sets promise.
+        for &vr in vrs {
+            self.fmi2_element(vr, T::FAMILY)?;
+        }
         for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let variable = self.fmi2_element(vr, T::FAMILY)?;
             let value = self.read(variable, 0)?;
@@ -286,6 +292,10 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
                     vrs.len(),
                     vrs.len()
                 )));
+            }
+            // Every value reference checked before the model reads any (as in get_fmi2).
+            for &vr in vrs {
+                self.fmi3_scalar(vr, T::FAMILY)?;
             }
             for (&vr, slot) in vrs.iter().zip(out.iter_mut()) {
                 let variable = self.fmi3_scalar(vr, T::FAMILY)?;
@@ -369,6 +379,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     #[inline]
     pub fn set_fmi2<T: Scalar>(&mut self, function: &str, vrs: &[u32], values: &[T]) -> CallResult {
         self.require(function, self.set_phases(T::FAMILY))?;
+        self.refuse_in_step_failed()?;
         let mut batch = Vec::with_capacity(vrs.len());
         for (&vr, &value) in vrs.iter().zip(values) {
             let variable = self.fmi2_element(vr, T::FAMILY)?;
@@ -384,6 +395,7 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     pub fn set_fmi3<T: Scalar>(&mut self, function: &str, vrs: &[u32], values: &[T]) -> CallResult {
         self.require(function, self.set_phases(T::FAMILY))?;
         let elements = self.fmi3_elements(vrs, Some(T::FAMILY), Some(values.len()))?;
+        self.check_settable_arrays(vrs, T::FAMILY)?;
         let mut batch = Vec::with_capacity(elements.len());
         for ((variable, element), &value) in elements.into_iter().zip(values) {
             let value = value.to_value(variable.value_type)?;
@@ -397,11 +409,16 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     /// `fmi2SetString` / `fmi3SetString` / `fmi3SetBinary`: as the numeric sets.
     pub fn set_texts(&mut self, function: &str, family: Family, vrs: &[u32], values: &[Value<'_>]) -> CallResult {
         self.require(function, self.set_phases(family))?;
+        self.refuse_in_step_failed()?;
         let elements: Vec<ElementRef<M::Binding>> = match self.options.edition {
             Edition::Fmi2 => {
                 vrs.iter().map(|&vr| Ok((self.fmi2_element(vr, family)?, 0))).collect::<CallResult<_>>()?
             }
-            Edition::Fmi3 => self.fmi3_elements(vrs, Some(family), Some(values.len()))?,
+            Edition::Fmi3 => {
+                let elements = self.fmi3_elements(vrs, Some(family), Some(values.len()))?;
+                self.check_settable_arrays(vrs, family)?;
+                elements
+            }
         };
         let mut batch = Vec::with_capacity(elements.len());
         for ((variable, element), &value) in elements.into_iter().zip(values) {
@@ -417,6 +434,20 @@ impl<M: Model, C: Capabilities<M>> Instance<M, C> {
     /// Mode the continuous ones only), `initial = exact` / `approx` outputs and
     /// locals before the end of initialization, structural parameters in the
     /// configuration modes.
+    /// Whether each variable may be set now, arrays included whatever their
+    /// size: an array a structural parameter sized to zero elements (FMI 3.0.2
+    /// §2.4.7.2) is still a variable the state's list of settable variables
+    /// names or not (§2.3.2-§2.3.7), though the elements checked one by one
+    /// would not show it. `vrs` are known FMI 3.0 value references.
+    fn check_settable_arrays(&self, vrs: &[u32], family: Family) -> CallResult {
+        for &vr in vrs {
+            if let Some(variable) = self.description.variables.by_value_reference(vr).filter(|v| v.is_array()) {
+                self.check_settable(variable, family)?;
+            }
+        }
+        Ok(())
+    }
+
     fn check_settable(&self, variable: &Variable<M::Binding>, family: Family) -> CallResult {
         let phase = self.phase;
         let configuring = matches!(phase, Phase::ConfigurationMode | Phase::ReconfigurationMode);

@@ -3,8 +3,9 @@
 //! clock functions. The importer's scheduler activates the model partition
 //! of an input clock at its ticks; output clocks are read with
 //! `fmi3GetClock`; constant intervals are reported as declared, others by the
-//! model. Shifts and fractional intervals are not offered (fmi3Error with a
-//! message), nor are tunable intervals set by the importer.
+//! model; the shifts of constant clocks as declared. Other shifts and
+//! fractional intervals are not offered (fmi3Error with a message), nor are
+//! tunable intervals set by the importer.
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
@@ -178,11 +179,13 @@ pub unsafe extern "C" fn fmi3GetShiftDecimal(
     instance: Fmi3Instance,
     vrs: *const Fmi3ValueReference,
     n: usize,
-    _shifts: *mut f64,
+    shifts: *mut f64,
 ) -> Status {
     unsafe {
         call(instance, "fmi3GetShiftDecimal", |i| {
-            not_offered(i, input_slice(vrs, n, "valueReferences")?, "no clock has a shift the importer reads")
+            let answers = i.shifts(input_slice(vrs, n, "valueReferences")?)?;
+            output_slice(shifts, n, "shifts")?.copy_from_slice(&answers);
+            Ok(())
         })
     }
 }
