@@ -118,11 +118,14 @@ fn cycle3(export: &fmukit::Export, fmu: &crate::describe::FmuInfo, kind: Kind) {
     }
 }
 
-/// Bytes valgrind reports lost (definitely, indirectly and possibly).
+/// Bytes valgrind reports lost (definitely and indirectly). "Possibly lost"
+/// is left out: it holds the standard library's per-thread records of the
+/// test harness's own threads (`std::thread::current`, mpmc contexts), whose
+/// count varies from run to run with the threads that ran, not with cycles.
 fn lost_bytes(report: &str) -> Option<u64> {
     let mut total = 0;
     let mut found = false;
-    for kind in ["definitely lost:", "indirectly lost:", "possibly lost:"] {
+    for kind in ["definitely lost:", "indirectly lost:"] {
         if let Some(line) = report.lines().find(|l| l.contains(kind)) {
             let number: String =
                 line.split(kind).nth(1)?.split("bytes").next()?.chars().filter(|c| c.is_ascii_digit()).collect();
