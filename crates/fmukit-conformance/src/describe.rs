@@ -148,8 +148,13 @@ pub struct Var {
     /// beyond `vr` (a run of FMI 2.0 scalars served as one array); none of
     /// them is an FMI 3.0 value reference unless another variable has it.
     pub element_vrs: Vec<u32>,
+    /// The least and greatest legal value: the variable's `min`/`max`, and
+    /// for an enumeration without them its type's least and greatest item.
     pub min: Option<f64>,
     pub max: Option<f64>,
+    /// Listed in `ModelStructure/InitialUnknown(s)`: an unknown of the
+    /// derivative functions in Initialization Mode (FMI 3.0.2 §2.2.12, §2.4.8).
+    pub initial_unknown: bool,
     /// A continuous state (a `der()` names it).
     pub state: bool,
     pub reinit: bool,
@@ -426,6 +431,18 @@ fn ty_of(value_type: ValueType, fmi3: bool) -> Ty {
 }
 
 /// Reads an FMU's description.
+/// The least and greatest item of an enumeration variable's type (its legal
+/// values, FMI 3.0.2 §2.4.4; FMI 2.0.5 §2.2.3): a value outside them is refused.
+fn enumeration_range(v: &fmukit::Variable<()>) -> Option<(f64, f64)> {
+    match v.value_type {
+        ValueType::Enumeration(t) => {
+            let values = t.items.iter().map(|i| i.value);
+            Some((values.clone().min()? as f64, values.max()? as f64))
+        }
+        _ => None,
+    }
+}
+
 pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
     let resources = if info.resources().is_empty() {
         None
@@ -471,8 +488,9 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
                     dims: vec![],
                     dim_refs: vec![],
                     element_vrs: vec![],
-                    min: v.min,
-                    max: v.max,
+                    min: v.min.or(enumeration_range(v).map(|r| r.0)),
+                    max: v.max.or(enumeration_range(v).map(|r| r.1)),
+                    initial_unknown: v.initial_dependencies.is_some(),
                     state: states.contains(&v.value_reference),
                     reinit: v.reinit,
                     input_clock: false,
@@ -550,8 +568,9 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
                         vec![]
                     },
                     element_vrs: f.elements.iter().copied().filter(|&vr| vr != f.value_reference).collect(),
-                    min: head.min,
-                    max: head.max,
+                    min: head.min.or(enumeration_range(head).map(|r| r.0)),
+                    max: head.max.or(enumeration_range(head).map(|r| r.1)),
+                    initial_unknown: head.initial_dependencies.is_some(),
                     state: is_state,
                     reinit: head.reinit,
                     input_clock: head.value_type == ValueType::Clock && head.causality == Causality::Input,
@@ -604,6 +623,7 @@ mod tests {
             element_vrs: vec![],
             min: None,
             max: None,
+            initial_unknown: false,
             state,
             reinit: false,
             input_clock: false,

@@ -182,6 +182,17 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             Expect::Either => status == Status::Fatal,
         };
         let recent = || sequence.iter().rev().take(16).rev().cloned().collect::<Vec<_>>().join(", ");
+        if wrong && expect == Expect::Ok && options.is_model_error(&i.last_message()) {
+            // The model's own error on the fuzzer's values: an importer goes on
+            // with a fresh instance (or a saved state) after Error.
+            report.model_errors += 1;
+            if let Ok(x) = new_instance() {
+                i = x;
+                m = fresh();
+                sequence = vec!["fmi2Instantiate".into()];
+            }
+            continue;
+        }
         if wrong {
             report.fail(format!(
                 "{head} fuzzer (seed {seed}, call {n}): … {} (\"{}\"); the model of FMI 2.0.5 §3.2.3/§4.2.4 says {} in {:?}",

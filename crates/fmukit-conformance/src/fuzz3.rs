@@ -185,6 +185,17 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
             Expect::Error => accepted(status),
             Expect::Either => status == Status::Fatal,
         };
+        if wrong && expect == Expect::Ok && options.is_model_error(&i.last_message()) {
+            // The model's own error on the fuzzer's values: an importer goes on
+            // with a fresh instance (or a saved state) after Error.
+            report.model_errors += 1;
+            if let Ok(x) = new_instance() {
+                i = x;
+                m = fresh(table3::ctx(fmu));
+                sequence = vec!["fmi3Instantiate".into()];
+            }
+            continue;
+        }
         if wrong {
             let recent = sequence.iter().rev().take(16).rev().cloned().collect::<Vec<_>>().join(", ");
             report.fail(format!(

@@ -168,6 +168,14 @@ pub struct Options {
     pub deviations: Vec<Deviation>,
     /// Leak cycles: the two counts valgrind compares.
     pub leak_cycles: (usize, usize),
+    /// The model's own errors, by a part of their message: a call the state
+    /// machine allows that returns Error with one of these in its last log
+    /// message is the model refusing the fuzzer's values (an unsolvable design,
+    /// a start time its sampling cannot represent), which FMI allows any
+    /// function to do (fmi2Error, FMI 2.0.5 §2.1.3; fmi3Error, FMI 3.0.2
+    /// §2.2.3). The fuzzer counts it and goes on with a fresh instance, as an
+    /// importer must after Error. Empty: every such Error is a failure.
+    pub model_errors: Vec<&'static str>,
 }
 
 impl Default for Options {
@@ -180,11 +188,17 @@ impl Default for Options {
             max_steps: 200,
             deviations: Vec::new(),
             leak_cycles: (10, 200),
+            model_errors: Vec::new(),
         }
     }
 }
 
 impl Options {
+    /// Whether `message` is one of the model's own errors ([`Options::model_errors`]).
+    pub fn is_model_error(&self, message: &str) -> bool {
+        self.model_errors.iter().any(|part| message.contains(part))
+    }
+
     /// The listed deviation of `fmu` at (`kind`, `function`, `state`), if any.
     pub fn deviation(&self, fmu: &str, kind: Kind, function: &str, state: State) -> Option<&Deviation> {
         self.deviations.iter().find(|d| {
@@ -203,6 +217,8 @@ pub struct Report {
     /// Cells checked, calls made (for the summary).
     pub cells: usize,
     pub calls: usize,
+    /// Legal calls the model refused with one of [`Options::model_errors`].
+    pub model_errors: usize,
 }
 
 impl Report {
@@ -213,6 +229,7 @@ impl Report {
         self.failures.extend(other.failures);
         self.cells += other.cells;
         self.calls += other.calls;
+        self.model_errors += other.model_errors;
     }
 }
 
@@ -299,13 +316,14 @@ pub fn run(export: &fmukit::Export, options: &Options) -> Report {
                 fuzz3::fuzz(export.fmi3, &fmu, kind, options)
             });
             eprintln!(
-                "fmukit-conformance: {} {kind}: state table {:.2} s, fuzzer {:.2} s ({} cells, {} calls, {} failures)",
+                "fmukit-conformance: {} {kind}: state table {:.2} s, fuzzer {:.2} s ({} cells, {} calls, {} failures, {} model errors)",
                 fmu.name,
                 table_time.as_secs_f64(),
                 started.elapsed().as_secs_f64(),
                 part.cells,
                 part.calls,
-                part.failures.len()
+                part.failures.len(),
+                part.model_errors
             );
             report.merge(part);
         }

@@ -560,8 +560,20 @@ pub fn other_values(v: &Var) -> Vec<Val> {
             Val::F32(y) => Val::F32(if y == 0.0 { 0.5 } else { y * 0.5 }),
             Val::Int(n) => {
                 let (lo, hi) = v.ty.int_range().unwrap_or((i128::MIN, i128::MAX));
-                let up = n + 1;
-                Val::Int(if up <= hi && v.max.is_none_or(|m| (up as f64) <= m) { up } else { (n - 1).max(lo) })
+                let (up, down) = (n + 1, n - 1);
+                let fits = |x: i128| {
+                    (lo..=hi).contains(&x)
+                        && v.min.is_none_or(|m| (x as f64) >= m)
+                        && v.max.is_none_or(|m| (x as f64) <= m)
+                };
+                // Neither fits (a one-value range): the start itself.
+                Val::Int(if fits(up) {
+                    up
+                } else if fits(down) {
+                    down
+                } else {
+                    n
+                })
             }
             Val::Bool(b) => Val::Bool(!b),
             Val::Str(s) => Val::Str(format!("{s}x")),
@@ -760,11 +772,17 @@ fn clock_call(i: &Instance3, e: &EditionInfo, kind: Kind, f: F, s: State) -> Sta
     }
 }
 
-/// An (unknowns, knowns) pair for the derivative functions: ME `der(x)` by
-/// `x` (in Initialization Mode by an input, §2.4.8), else an output by an input.
+/// An (unknowns, knowns) pair for the derivative functions: in Initialization
+/// Mode an `InitialUnknown` by an input (FMI 3.0.2 §2.2.12: there the unknowns
+/// are the InitialUnknowns); ME `der(x)` by `x`; else an output by an input.
 fn derivative_pair(e: &EditionInfo, kind: Kind, s: State) -> (Vec<u32>, Vec<u32>) {
     let input = e.vars.iter().find(|v| v.input() && v.ty == Ty::F64 && v.n == 1).map(|v| v.vr);
-    let output = e.vars.iter().find(|v| v.causality == Causality::Output && v.ty == Ty::F64 && v.n == 1).map(|v| v.vr);
+    let scalar_f64 = |v: &&Var| v.ty == Ty::F64 && v.n == 1;
+    let output = if s == State::InitializationMode {
+        e.vars.iter().filter(scalar_f64).find(|v| v.initial_unknown && v.causality == Causality::Output).map(|v| v.vr)
+    } else {
+        e.vars.iter().filter(scalar_f64).find(|v| v.causality == Causality::Output).map(|v| v.vr)
+    };
     if kind == Kind::Fmi3ModelExchange && s != State::InitializationMode {
         if let Some(x) = e.vars.iter().find(|v| v.state && v.n == 1) {
             if let Some(o) = output {
@@ -975,6 +993,27 @@ mod tests {
     use super::*;
     use fmukit::ClockAttributes;
 
+    fn integer(start: i128, min: Option<f64>, max: Option<f64>) -> Var {
+        Var {
+            ty: Ty::I32,
+            start: vec![Val::Int(start)],
+            min,
+            max,
+            ..clock("n", Causality::Parameter, IntervalVariability::Constant, None)
+        }
+    }
+
+    #[test]
+    fn other_values_stay_inside_min_and_max() {
+        // Up where it fits, else down, else the start (a one-value range).
+        assert!(other_values(&integer(0, Some(0.0), Some(1.0)))[0].same(&Val::Int(1)));
+        assert!(other_values(&integer(1, Some(0.0), Some(1.0)))[0].same(&Val::Int(0)));
+        assert!(other_values(&integer(1, Some(1.0), Some(1.0)))[0].same(&Val::Int(1)));
+        // An enumeration of items 1 and 2 starting at 2 (control_delay, flight_condition).
+        assert!(other_values(&integer(2, Some(1.0), Some(2.0)))[0].same(&Val::Int(1)));
+        assert!(other_values(&integer(5, None, None))[0].same(&Val::Int(6)));
+    }
+
     fn clock(name: &str, causality: Causality, kind: IntervalVariability, interval: Option<f64>) -> Var {
         Var {
             name: name.into(),
@@ -990,6 +1029,7 @@ mod tests {
             element_vrs: vec![],
             min: None,
             max: None,
+            initial_unknown: false,
             state: false,
             reinit: false,
             input_clock: causality == Causality::Input,
