@@ -414,7 +414,7 @@ impl Registry {
         self.fmus.iter().find(|fmu| fmu.description().is_ok_and(|d| d.model_identifier() == model_identifier))
     }
 
-    /// `"Helicopter {…}, …"`: what a refused identity is compared with.
+    /// `"Dahlquist {…}, BouncingBall {…}"`: what a refused identity is compared with.
     pub fn identities(&self, edition: Edition) -> String {
         let list: Vec<String> = self
             .fmus
