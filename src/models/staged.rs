@@ -175,15 +175,29 @@ impl<S: StagedModel> Default for Staged<S> {
     }
 }
 
+#[cold]
+fn no_model() -> String {
+    "internal error: no model".to_string()
+}
+
 impl<S: StagedModel> Staged<S> {
-    /// The running model, built from the staged values if needed.
-    #[inline]
+    /// The running model, built from the staged values if needed. The build
+    /// is out of line so that this stays a test and a load on every step.
+    #[inline(always)]
     pub fn running(&mut self) -> ModelResult<&mut S> {
         if self.running.is_none() {
-            self.running =
-                Some(S::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
+            self.start()?;
         }
-        self.running.as_mut().ok_or_else(|| "internal error: no model".to_string())
+        self.running.as_mut().ok_or_else(no_model)
+    }
+
+    /// Builds the running model from the staged values (and the retired
+    /// model's designs).
+    #[cold]
+    #[inline(never)]
+    fn start(&mut self) -> ModelResult {
+        self.running = Some(S::start_after(self.retired.as_ref(), &self.parameters, &self.inputs, self.start_time)?);
+        Ok(())
     }
 
     /// Drops the running model (the next need builds it anew), keeping it
