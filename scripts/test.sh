@@ -229,6 +229,13 @@ section "cargo test under Wine (win64)"
 # built for x86_64-pc-windows-gnu and run under Wine
 # (scripts/wine.sh). They link the library statically; the packaged DLL itself is
 # driven under Wine by tests/python/test_cross_platform.py.
+# One wineserver for the whole section (persistent until killed below): each test
+# program's own server shuts down 3 s after it ends, and a program that starts
+# then can reach a server that is exiting ("wine client error:0: recvmsg:
+# Connection reset by peer", seen once in a fresh-clone run).
+WINESERVER=/usr/lib/wine/wineserver64
+[ -x "$WINESERVER" ] || WINESERVER=$(command -v wineserver64 || command -v wineserver || echo wineserver)
+WINEPREFIX=${WINEPREFIX:-$ROOT/target/wine-prefix} "$WINESERVER" -p >/dev/null 2>&1 || true
 if CARGO_TARGET_X86_64_PC_WINDOWS_GNU_RUNNER="$ROOT/scripts/wine.sh" cargo test --profile test-release \
     --target x86_64-pc-windows-gnu --no-fail-fast \
     --test state_table --test saved_states --test fmi2_abi --test digital --test fmi3_abi \
@@ -238,6 +245,7 @@ else
     section_done FAILED
     FAILED=1
 fi
+WINEPREFIX=${WINEPREFIX:-$ROOT/target/wine-prefix} "$WINESERVER" -k >/dev/null 2>&1 || true
 
 section "leak check (valgrind)"
 # 10,000 instantiate/initialize/step/get-state/serialize/free cycles (issue 5, proof b).
