@@ -59,7 +59,6 @@ pub trait StagedModel: Sized + Clone + Send + 'static {
     fn warnings(_parameters: &Self::Parameters) -> Vec<String> {
         Vec::new()
     }
-    /// Checked when a Scheduled Execution instance leaves initialization.
 
     /// Passes new inputs to the running model; on error nothing changes.
     fn set_inputs(&mut self, inputs: &Self::Inputs) -> ModelResult;

@@ -603,6 +603,15 @@ pub fn describe(info: &dyn DescriptionInfo) -> FmuInfo {
     }
 }
 
+/// Where two serialized FMU states first differ, for a failure message.
+pub fn blob_difference(before: &[u8], after: Option<&[u8]>) -> String {
+    let Some(after) = after else { return "the state can no longer be serialized".into() };
+    match before.iter().zip(after).position(|(a, b)| a != b) {
+        Some(at) => format!("first difference at byte {at} of {} / {}", before.len(), after.len()),
+        None => format!("{} bytes before, {} after", before.len(), after.len()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -674,14 +683,5 @@ mod tests {
         let root = resources.root.clone();
         drop(resources);
         assert!(!root.exists(), "the temporary directory goes with the last copy");
-    }
-}
-
-/// Where two serialized FMU states first differ, for a failure message.
-pub fn blob_difference(before: &[u8], after: Option<&[u8]>) -> String {
-    let Some(after) = after else { return "the state can no longer be serialized".into() };
-    match before.iter().zip(after).position(|(a, b)| a != b) {
-        Some(at) => format!("first difference at byte {at} of {} / {}", before.len(), after.len()),
-        None => format!("{} bytes before, {} after", before.len(), after.len()),
     }
 }

@@ -222,7 +222,7 @@ pub fn fuzz(api: Api, fmu: &FmuInfo, kind: Kind, options: &Options) -> Report {
         // After the FMU asked to end the simulation the text leaves further steps
         // and event calls to it: one that fails may have moved on (a model that
         // cannot go past its end fails inside the step).
-        if !accepted(status) && !(ended_before && after_end(&what)) {
+        if !(accepted(status) || (ended_before && after_end(&what))) {
             if let Some(before) = before {
                 let after = i.blob();
                 if after.as_ref() != Some(&before) {

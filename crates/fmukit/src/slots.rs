@@ -380,6 +380,7 @@ pub trait Capabilities<M: Model>: 'static + Send {
 }
 
 /// The slots `Cs`, `Me`, `Se`, `Dd`, `St` as one type.
+#[allow(clippy::type_complexity)] // a marker: the tuple is never built
 pub struct Caps<Cs, Me, Se, Dd, St>(PhantomData<fn() -> (Cs, Me, Se, Dd, St)>);
 
 impl<M, Cs, Me, Se, Dd, St> Capabilities<M> for Caps<Cs, Me, Se, Dd, St>

@@ -7,6 +7,8 @@
 //! Each entry point catches panics, checks every pointer, and hands safe
 //! slices to the instance, which checks the state machine; failures return
 //! fmi2Error with a message through the logger.
+// The C signatures are the standard's, however many arguments they take.
+#![allow(clippy::too_many_arguments)]
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
