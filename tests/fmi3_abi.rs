@@ -32,6 +32,11 @@ struct Fmi3 {
 
 impl Fmi3 {
     fn co_simulation(d: &'static Description, event_mode: bool, early_return: bool) -> Fmi3 {
+        Fmi3::co_simulation_logging(d, event_mode, early_return, true)
+    }
+
+    /// As [`Fmi3::co_simulation`], with `loggingOn` chosen.
+    fn co_simulation_logging(d: &'static Description, event_mode: bool, early_return: bool, logging_on: bool) -> Fmi3 {
         let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
         let name = CString::new("fmi3 test").unwrap();
         let token = CString::new(d.fmi3.instantiation_token).unwrap();
@@ -42,7 +47,7 @@ impl Fmi3 {
                 token.as_ptr(),
                 std::ptr::null(),
                 0,
-                1,
+                u8::from(logging_on),
                 event_mode as u8,
                 early_return as u8,
                 std::ptr::null(),
@@ -585,28 +590,7 @@ fn scheduled_execution_equals_co_simulation_sample_by_sample() {
 fn logging_off_silences_fmi3_and_not_fmi2_errors() {
     for model in models::ALL {
         let d = model.description();
-        let log: Box<Log> = Box::new(Mutex::new(Vec::new()));
-        let name = CString::new("quiet").unwrap();
-        let token = CString::new(d.fmi3.instantiation_token).unwrap();
-        let env = &*log as *const Log as *mut c_void;
-        let instance = unsafe {
-            fmi3InstantiateCoSimulation(
-                name.as_ptr(),
-                token.as_ptr(),
-                std::ptr::null(),
-                0,
-                0,
-                0,
-                0,
-                std::ptr::null(),
-                0,
-                env,
-                Some(record),
-                None,
-            )
-        };
-        assert!(!instance.is_null());
-        let fmu = Fmi3 { instance, log };
+        let fmu = Fmi3::co_simulation_logging(d, false, false, false);
         let (mut e, mut t, mut r, mut l) = (0u8, 0u8, 0u8, 0.0);
         let mut refused_step = || unsafe { fmi3DoStep(fmu.instance, 0.0, 0.01, 0, &mut e, &mut t, &mut r, &mut l) };
         let logged = || fmu.log.lock().unwrap().clone();
